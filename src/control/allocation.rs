@@ -1,0 +1,86 @@
+//! Minimum-norm control allocation (43)-(44).
+
+use crate::physics::rotors::effort_matrix;
+use nalgebra::{Matrix4, Matrix6x4, Vector4, Vector6};
+
+/// Rotor-speed allocation with the pseudo-inverse `F^T (F F^T)^-1` precomputed.
+#[derive(Debug, Clone, Copy)]
+pub struct Allocation {
+    pseudo_inverse: Matrix6x4<f64>,
+    k_f: f64,
+    omega_max_rad_s: f64,
+}
+
+impl Allocation {
+    /// For arm length `l` (m), `k_f`, `k_tau` and the command bound `wbar_max` (rad/s).
+    pub fn new(arm_length_m: f64, k_f: f64, k_tau: f64, omega_max_rad_s: f64) -> Self {
+        let f = effort_matrix(arm_length_m, k_tau / k_f);
+        // F F^T is diagonal and positive for the hexa-rotor geometry of (6).
+        let fft: Matrix4<f64> = f * f.transpose();
+        let inv = fft.try_inverse().unwrap_or_else(Matrix4::zeros);
+        Self {
+            pseudo_inverse: f.transpose() * inv,
+            k_f,
+            omega_max_rad_s,
+        }
+    }
+
+    /// Thrust commands `fbar = F^T (F F^T)^-1 [Fbar_c; Tbar_c]` (43), N.
+    pub fn thrusts_n(&self, force_n: f64, torque_n_m: &nalgebra::Vector3<f64>) -> Vector6<f64> {
+        self.pseudo_inverse * Vector4::new(force_n, torque_n_m.x, torque_n_m.y, torque_n_m.z)
+    }
+
+    /// Rotor speed commands (44): `wbar_i = sqrt(max(fbar_i, 0) / k_f)`,
+    /// clamped to `[0, wbar_max]`, rad/s.
+    pub fn rotor_speeds_rad_s(&self, force_n: f64, torque_n_m: &nalgebra::Vector3<f64>) -> Vector6<f64> {
+        self.thrusts_n(force_n, torque_n_m)
+            .map(|f| (f.max(0.0) / self.k_f).sqrt().min(self.omega_max_rad_s))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::physics::rotors::thrusts_n;
+    use nalgebra::Vector3;
+
+    #[test]
+    fn allocation_reproduces_feasible_efforts_exactly() {
+        let (l, kf, kt) = (1.0, 1.2838e-5, 3.0811e-7);
+        let alloc = Allocation::new(l, kf, kt, 906.66);
+        let f = effort_matrix(l, kt / kf);
+        for (force, torque) in [
+            (38.15, Vector3::new(0.0, 0.0, 0.0)),
+            (40.0, Vector3::new(1.5, -2.0, 0.3)),
+            (30.0, Vector3::new(-3.0, 1.0, -0.5)),
+        ] {
+            let w = alloc.rotor_speeds_rad_s(force, &torque);
+            assert!(w.iter().all(|&wi| wi > 0.0 && wi < 906.66));
+            let efforts = f * thrusts_n(&w, kf);
+            assert!((efforts[0] - force).abs() < 1e-10);
+            assert!((Vector3::new(efforts[1], efforts[2], efforts[3]) - torque).norm() < 1e-10);
+        }
+    }
+
+    #[test]
+    fn allocation_is_minimum_norm() {
+        // Any other solution of F f = u differs by a null-space vector of F,
+        // which is orthogonal to the pseudo-inverse solution.
+        let (l, kf, kt) = (1.0, 1.2838e-5, 3.0811e-7);
+        let alloc = Allocation::new(l, kf, kt, 906.66);
+        let f_min = alloc.thrusts_n(40.0, &Vector3::new(1.0, 2.0, 0.1));
+        let f = effort_matrix(l, kt / kf);
+        let null = Vector6::new(1.0, -1.0, 0.0, 1.0, -1.0, 0.0); // opposite rotors pairwise
+        assert!((f * null).norm() < 1e-12, "{}", f * null);
+        assert!(f_min.dot(&null).abs() < 1e-10);
+    }
+
+    #[test]
+    fn infeasible_thrusts_are_clamped() {
+        let alloc = Allocation::new(1.0, 1.2838e-5, 3.0811e-7, 906.66);
+        let w = alloc.rotor_speeds_rad_s(5.0, &Vector3::new(16.0, 0.0, 0.0));
+        assert!(w.iter().any(|&wi| wi == 0.0));
+        let w = alloc.rotor_speeds_rad_s(200.0, &Vector3::zeros());
+        assert!(w.iter().all(|&wi| wi == 906.66));
+    }
+}

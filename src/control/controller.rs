@@ -1,0 +1,229 @@
+//! The flight control system (section 7): position law (32)-(35), attitude
+//! command (39)-(42), attitude law (37)-(38) and allocation (43)-(44), run once
+//! per controller sample.
+
+use super::allocation::Allocation;
+use super::attitude::{AttitudeLaw, attitude_command};
+use super::mission::Reference;
+use super::position::PositionLaw;
+use crate::frames::Euler123;
+use crate::params::{ControllerParams, ParamError};
+use crate::physics::aerostatics::lift_n;
+use crate::physics::atmosphere::Densities;
+use crate::physics::rotors::{ROTOR_COUNT, signed_sum};
+use nalgebra::{Matrix3, Vector3, Vector6};
+
+/// What the controller measures of the plant at a sample.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Measurement {
+    /// Position `r_G`, m.
+    pub position_m: Vector3<f64>,
+    /// Velocity `v_G`, m/s.
+    pub velocity_m_s: Vector3<f64>,
+    /// Attitude matrix `D = D^{B/G}`.
+    pub attitude: Matrix3<f64>,
+    /// Body rate `Omega`, rad/s.
+    pub body_rate_rad_s: Vector3<f64>,
+}
+
+/// The controller's outputs, held over a sample period.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ControllerOutput {
+    /// Rotor speed commands `wbar_1..6`, rad/s (44).
+    pub rotor_speed_cmd_rad_s: Vector6<f64>,
+    /// Force command `Fbar_G` in `S_G`, N (32).
+    pub force_cmd_g_n: Vector3<f64>,
+    /// Force magnitude command `Fbar_c = |Fbar_G|`, N.
+    pub force_magnitude_cmd_n: f64,
+    /// Torque command `Tbar_c` in `S_B`, N m (37).
+    pub torque_cmd_b_n_m: Vector3<f64>,
+    /// Attitude command `Dbar` as 1-2-3 Euler angles (39)-(42).
+    pub attitude_cmd: Euler123,
+}
+
+/// The controller with its design model precomputed.
+#[derive(Debug, Clone)]
+pub struct Controller {
+    params: ControllerParams,
+    position: PositionLaw,
+    attitude: AttitudeLaw,
+    allocation: Allocation,
+    hover_rotor_speed_rad_s: f64,
+    previous_cmd_rad_s: Vector6<f64>,
+}
+
+fn diag(x: [f64; 3]) -> Matrix3<f64> {
+    Matrix3::from_diagonal(&Vector3::from(x))
+}
+
+impl Controller {
+    /// Validates the parameters and precomputes the design model at the
+    /// controller's nominal ambient.
+    pub fn new(params: ControllerParams) -> Result<Self, ParamError> {
+        params.validate()?;
+        let v = &params.design_vehicle;
+        let rho = Densities::of(&params.nominal_ambient, v);
+        let mass_kg = v.empty_mass_kg + rho.helium_kg_m3 * v.volume_m3;
+        let lift = lift_n(v.volume_m3, v.gravity_m_s2, rho.air_kg_m3);
+        let position = PositionLaw {
+            mass_kg,
+            lift_n: lift,
+            gravity_m_s2: v.gravity_m_s2,
+            k1: diag(params.k1),
+            k2: diag(params.k2),
+            force_min_n: params.force_min_n.into(),
+            force_max_n: params.force_max_n.into(),
+        };
+        let attitude = AttitudeLaw {
+            inertia: diag(v.inertia_kg_m2),
+            rotor_inertia_kg_m2: v.rotor_inertia_kg_m2,
+            lift_n: lift,
+            cb_above_cm_m: v.cb_above_cm_m,
+            k3: diag(params.k3),
+            k4: diag(params.k4),
+            torque_max_n_m: params.torque_max_n_m.into(),
+        };
+        let allocation = Allocation::new(v.arm_length_m, v.k_f, v.k_tau, v.omega_max_rad_s);
+        let net_weight = mass_kg * v.gravity_m_s2 - lift;
+        let hover = (net_weight.max(0.0) / (ROTOR_COUNT as f64 * v.k_f))
+            .sqrt()
+            .min(v.omega_max_rad_s);
+        Ok(Self {
+            params,
+            position,
+            attitude,
+            allocation,
+            hover_rotor_speed_rad_s: hover,
+            previous_cmd_rad_s: Vector6::repeat(hover),
+        })
+    }
+
+    /// The parameters.
+    pub fn params(&self) -> &ControllerParams {
+        &self.params
+    }
+    /// The position law with its design mass and lift.
+    pub fn position_law(&self) -> &PositionLaw {
+        &self.position
+    }
+    /// The design-model hover rotor speed, rad/s.
+    pub fn hover_rotor_speed_rad_s(&self) -> f64 {
+        self.hover_rotor_speed_rad_s
+    }
+    /// The rotor commands of the last sample (the hover speed before the first).
+    pub fn previous_rotor_cmd_rad_s(&self) -> Vector6<f64> {
+        self.previous_cmd_rad_s
+    }
+    /// Sets the remembered previous commands (used to restore a saved state).
+    pub fn set_previous_rotor_cmd_rad_s(&mut self, cmd: Vector6<f64>) {
+        self.previous_cmd_rad_s = cmd;
+    }
+
+    /// Forgets the previous commands: before the first sample they are the
+    /// hover speed on all six rotors (MODEL.md section 7, Timing).
+    pub fn reset(&mut self) {
+        self.previous_cmd_rad_s = Vector6::repeat(self.hover_rotor_speed_rad_s);
+    }
+
+    /// One controller sample: (32)-(35), (39)-(42), (37)-(38), (43)-(44).
+    pub fn update(&mut self, reference: &Reference, y: &Measurement) -> ControllerOutput {
+        let force_cmd_g_n = self
+            .position
+            .force_command_n(&reference.position_m, &y.position_m, &y.velocity_m_s);
+        let (force_magnitude_cmd_n, attitude_cmd) = attitude_command(&force_cmd_g_n, reference.heading_rad);
+        let torque_cmd_b_n_m = self.attitude.torque_command_n_m(
+            &y.attitude,
+            &attitude_cmd.to_matrix(),
+            &y.body_rate_rad_s,
+            signed_sum(&self.previous_cmd_rad_s),
+        );
+        let rotor_speed_cmd_rad_s = self
+            .allocation
+            .rotor_speeds_rad_s(force_magnitude_cmd_n, &torque_cmd_b_n_m);
+        self.previous_cmd_rad_s = rotor_speed_cmd_rad_s;
+        ControllerOutput {
+            rotor_speed_cmd_rad_s,
+            force_cmd_g_n,
+            force_magnitude_cmd_n,
+            torque_cmd_b_n_m,
+            attitude_cmd,
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::params::Ambient;
+
+    fn level_at(position: Vector3<f64>) -> Measurement {
+        Measurement {
+            position_m: position,
+            velocity_m_s: Vector3::zeros(),
+            attitude: Matrix3::identity(),
+            body_rate_rad_s: Vector3::zeros(),
+        }
+    }
+
+    #[test]
+    fn on_target_it_commands_the_design_hover() {
+        let mut c = Controller::new(ControllerParams::default()).unwrap();
+        let r = Vector3::new(1.0, 2.0, 5.0);
+        let out = c.update(
+            &Reference {
+                position_m: r,
+                heading_rad: 0.0,
+            },
+            &level_at(r),
+        );
+        assert!(
+            (out.force_magnitude_cmd_n - 38.15).abs() < 0.01,
+            "{}",
+            out.force_magnitude_cmd_n
+        );
+        assert!(out.torque_cmd_b_n_m.norm() < 1e-12);
+        let w = out.rotor_speed_cmd_rad_s;
+        assert!(w.iter().all(|&wi| (wi - c.hover_rotor_speed_rad_s()).abs() < 1e-9));
+    }
+
+    #[test]
+    fn uses_its_own_nominal_densities() {
+        // The controller ignores the plant's air: only its nominal ambient counts.
+        let thin = ControllerParams {
+            nominal_ambient: Ambient {
+                temperature_k: 313.15,
+                pressure_pa: 78_000.0,
+            },
+            ..ControllerParams::default()
+        };
+        let c0 = Controller::new(ControllerParams::default()).unwrap();
+        let c1 = Controller::new(thin).unwrap();
+        assert!(c1.position_law().lift_n < c0.position_law().lift_n);
+    }
+
+    #[test]
+    fn horizontal_error_tilts_towards_the_target_within_bounds() {
+        let mut c = Controller::new(ControllerParams::default()).unwrap();
+        let out = c.update(
+            &Reference {
+                position_m: Vector3::new(100.0, -100.0, 0.0),
+                heading_rad: 0.0,
+            },
+            &level_at(Vector3::zeros()),
+        );
+        assert_eq!(out.force_cmd_g_n.x, 5.8);
+        assert_eq!(out.force_cmd_g_n.y, -5.8);
+        assert!(
+            out.attitude_cmd.theta > 0.0 && out.attitude_cmd.phi > 0.0,
+            "{:?}",
+            out.attitude_cmd
+        );
+        let t_max = Vector3::from(c.params().torque_max_n_m);
+        assert!(
+            out.torque_cmd_b_n_m
+                .iter()
+                .zip(t_max.iter())
+                .all(|(t, m)| t.abs() <= *m)
+        );
+    }
+}

@@ -1,0 +1,193 @@
+//! The waypoint mission and its reference `rbar(t)`, `psibar(t)` (MODEL.md
+//! section 8).
+
+use crate::params::{ParamError, check_finite, check_non_negative, check_positive};
+use nalgebra::Vector3;
+use serde::{Deserialize, Serialize};
+
+/// One leg: a straight move to `target_m` at `speed_m_s`, then a hold.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct Leg {
+    /// Waypoint reached at the end of the move, m in `S_G`.
+    pub target_m: [f64; 3],
+    /// Speed of the reference along the segment, m/s (> 0).
+    pub speed_m_s: f64,
+    /// Hold at the waypoint after the move, s (>= 0).
+    pub hold_s: f64,
+    /// Heading command `psibar` during this leg, rad.
+    pub heading_rad: f64,
+}
+
+/// Reference for the controller at one instant.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Reference {
+    /// Position command `rbar`, m in `S_G`.
+    pub position_m: Vector3<f64>,
+    /// Heading command `psibar`, rad.
+    pub heading_rad: f64,
+}
+
+/// A mission: the start point and heading, then the legs in order.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Mission {
+    /// Start position `P0`, m (the vehicle starts there, at rest).
+    pub start_m: [f64; 3],
+    /// Start heading, rad.
+    pub start_heading_rad: f64,
+    /// Legs flown in order; the last waypoint is held after the last leg.
+    pub legs: Vec<Leg>,
+}
+
+impl Default for Mission {
+    /// The nominal mission of MODEL.md section 8: P0 (0,0,0) -> (0,0,5) ->
+    /// (5,0,5) -> (5,5,5) -> (0,5,5) -> (0,0,5), 5 m segments at 0.5 m/s, 20 s
+    /// holds, heading 0; 150 s in all.
+    fn default() -> Self {
+        let leg = |x: f64, y: f64, z: f64| Leg {
+            target_m: [x, y, z],
+            speed_m_s: 0.5,
+            hold_s: 20.0,
+            heading_rad: 0.0,
+        };
+        Self {
+            start_m: [0.0; 3],
+            start_heading_rad: 0.0,
+            legs: vec![
+                leg(0.0, 0.0, 5.0),
+                leg(5.0, 0.0, 5.0),
+                leg(5.0, 5.0, 5.0),
+                leg(0.0, 5.0, 5.0),
+                leg(0.0, 0.0, 5.0),
+            ],
+        }
+    }
+}
+
+impl Mission {
+    /// A mission that holds `position_m` with heading `heading_rad` for `hold_s`.
+    pub fn hold(position_m: [f64; 3], heading_rad: f64, hold_s: f64) -> Self {
+        Self {
+            start_m: position_m,
+            start_heading_rad: heading_rad,
+            legs: vec![Leg {
+                target_m: position_m,
+                speed_m_s: 1.0,
+                hold_s,
+                heading_rad,
+            }],
+        }
+    }
+
+    /// Rejects non-finite coordinates and headings, non-positive speeds and
+    /// negative holds.
+    pub fn validate(&self) -> Result<(), ParamError> {
+        for (i, &x) in self.start_m.iter().enumerate() {
+            check_finite(&format!("mission.start_m[{}]", i + 1), x)?;
+        }
+        check_finite("mission.start_heading_rad", self.start_heading_rad)?;
+        for (n, leg) in self.legs.iter().enumerate() {
+            let name = |field: &str| format!("mission.legs[{}].{field}", n + 1);
+            for (i, &x) in leg.target_m.iter().enumerate() {
+                check_finite(&format!("{}[{}]", name("target_m"), i + 1), x)?;
+            }
+            check_positive(&name("speed_m_s"), leg.speed_m_s)?;
+            check_non_negative(&name("hold_s"), leg.hold_s)?;
+            check_finite(&name("heading_rad"), leg.heading_rad)?;
+        }
+        Ok(())
+    }
+
+    /// Start and end times (s) of each leg's move: `(move_start, move_end, hold_end)`.
+    pub fn leg_times_s(&self) -> Vec<(f64, f64, f64)> {
+        let mut t = 0.0;
+        let mut from = Vector3::from(self.start_m);
+        self.legs
+            .iter()
+            .map(|leg| {
+                let to = Vector3::from(leg.target_m);
+                let move_end = t + (to - from).norm() / leg.speed_m_s;
+                let times = (t, move_end, move_end + leg.hold_s);
+                t = times.2;
+                from = to;
+                times
+            })
+            .collect()
+    }
+
+    /// Total duration, s: the sum of every leg's move and hold.
+    pub fn duration_s(&self) -> f64 {
+        self.leg_times_s().last().map_or(0.0, |t| t.2)
+    }
+
+    /// The reference at time `t_s`: the start point before the first leg, a
+    /// point moving at constant speed along a leg's segment, then the waypoint
+    /// during its hold and after the end of the mission.
+    pub fn reference(&self, t_s: f64) -> Reference {
+        let mut from = Vector3::from(self.start_m);
+        let mut heading = self.start_heading_rad;
+        let mut leg_start = 0.0;
+        if t_s <= 0.0 || self.legs.is_empty() {
+            return Reference {
+                position_m: from,
+                heading_rad: heading,
+            };
+        }
+        for leg in &self.legs {
+            let to = Vector3::from(leg.target_m);
+            let move_s = (to - from).norm() / leg.speed_m_s;
+            heading = leg.heading_rad;
+            if t_s < leg_start + move_s {
+                let fraction = (t_s - leg_start) / move_s;
+                return Reference {
+                    position_m: from + (to - from) * fraction,
+                    heading_rad: heading,
+                };
+            }
+            if t_s < leg_start + move_s + leg.hold_s {
+                return Reference {
+                    position_m: to,
+                    heading_rad: heading,
+                };
+            }
+            leg_start += move_s + leg.hold_s;
+            from = to;
+        }
+        Reference {
+            position_m: from,
+            heading_rad: heading,
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn nominal_mission_timeline() {
+        let m = Mission::default();
+        assert_eq!(m.duration_s(), 150.0);
+        let at = |t: f64| m.reference(t).position_m;
+        assert_eq!(at(0.0), Vector3::zeros());
+        assert!((at(5.0) - Vector3::new(0.0, 0.0, 2.5)).norm() < 1e-12);
+        assert_eq!(at(10.0), Vector3::new(0.0, 0.0, 5.0));
+        assert_eq!(at(29.999), Vector3::new(0.0, 0.0, 5.0));
+        assert!((at(35.0) - Vector3::new(2.5, 0.0, 5.0)).norm() < 1e-12);
+        assert!((at(65.0) - Vector3::new(5.0, 2.5, 5.0)).norm() < 1e-12);
+        assert!((at(95.0) - Vector3::new(2.5, 5.0, 5.0)).norm() < 1e-12);
+        assert!((at(125.0) - Vector3::new(0.0, 2.5, 5.0)).norm() < 1e-12);
+        assert_eq!(at(200.0), Vector3::new(0.0, 0.0, 5.0));
+        let times = m.leg_times_s();
+        assert_eq!(times[1], (30.0, 40.0, 60.0));
+    }
+
+    #[test]
+    fn invalid_legs_are_rejected_by_name() {
+        let mut m = Mission::default();
+        m.legs[2].speed_m_s = 0.0;
+        assert_eq!(m.validate().unwrap_err().name, "mission.legs[3].speed_m_s");
+        let mut m = Mission::default();
+        m.legs[0].target_m[1] = f64::NAN;
+        assert_eq!(m.validate().unwrap_err().name, "mission.legs[1].target_m[2]");
+    }
+}

@@ -1,0 +1,13 @@
+//! The flight control system (MODEL.md section 7) and the mission reference
+//! (section 8). The controller computes with its own design model (nominal
+//! densities), never with the plant's.
+
+pub mod allocation;
+pub mod attitude;
+pub mod controller;
+pub mod mission;
+pub mod position;
+pub mod saturation;
+
+pub use controller::{Controller, ControllerOutput, Measurement};
+pub use mission::{Leg, Mission, Reference};

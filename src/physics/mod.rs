@@ -1,0 +1,12 @@
+//! The airship plant (MODEL.md sections 2-6): pure physics, no FMI.
+//!
+//! Each module holds one physical effect; [`plant`] assembles them into the
+//! state derivative, a pure function of (parameters, ambient, state, inputs).
+
+pub mod added_mass;
+pub mod aerostatics;
+pub mod atmosphere;
+pub mod plant;
+pub mod rotors;
+
+pub use plant::{Plant, PlantInput, PlantState, STATE_DIM};

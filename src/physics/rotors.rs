@@ -1,0 +1,120 @@
+//! Rotor dynamics (4) and the thrust/torque map (2)-(3), (5)-(6)
+//! [MODEL.md section 3].
+
+use nalgebra::{Matrix4x6, Vector6};
+
+/// Number of rotors.
+pub const ROTOR_COUNT: usize = 6;
+
+/// Spin signs `(-1)^i`, i = 1..6: rotor 1 spins about `-z_B`, its reaction
+/// torque on the airframe is `+k w^2` about `z_B` (row 4 of (6)).
+pub const SPIN_SIGN: [f64; ROTOR_COUNT] = [-1.0, 1.0, -1.0, 1.0, -1.0, 1.0];
+
+/// Rotor x positions in `S_B` in units of the arm length (rows 2-3 of (6)).
+const X_OVER_L: [f64; ROTOR_COUNT] = [
+    0.866_025_403_784_438_6,
+    0.866_025_403_784_438_6,
+    0.0,
+    -0.866_025_403_784_438_6,
+    -0.866_025_403_784_438_6,
+    0.0,
+];
+/// Rotor y positions in `S_B` in units of the arm length (rows 2-3 of (6)).
+const Y_OVER_L: [f64; ROTOR_COUNT] = [0.5, -0.5, -1.0, -0.5, 0.5, 1.0];
+
+/// Effort matrix `F` of (6): `[F_c; T_c_B] = F f`, with `f` the rotor thrusts
+/// (N), `l` the arm length (m) and `k = k_tau / k_f` (m).
+pub fn effort_matrix(arm_length_m: f64, k_m: f64) -> Matrix4x6<f64> {
+    Matrix4x6::from_fn(|row, i| match row {
+        0 => 1.0,
+        1 => arm_length_m * Y_OVER_L[i],
+        2 => -arm_length_m * X_OVER_L[i],
+        _ => -k_m * SPIN_SIGN[i],
+    })
+}
+
+/// Signed sum `sum_i (-1)^i x_i` that enters the rotor angular momentum
+/// `h_r = J_r sum_i (-1)^i w_i e3` and its rate (17).
+pub fn signed_sum(x: &Vector6<f64>) -> f64 {
+    x.iter().zip(SPIN_SIGN).map(|(xi, s)| s * xi).sum()
+}
+
+/// Rotor speed derivative (4), rad/s^2: `dw/dt = (-w + k_omega wbar)/tau_omega`,
+/// with the command `wbar` clamped by the plant to `[0, wbar_max]` (rad/s).
+pub fn rotor_acceleration(
+    speed_rad_s: &Vector6<f64>,
+    command_rad_s: &Vector6<f64>,
+    omega_max_rad_s: f64,
+    k_omega: f64,
+    tau_omega_s: f64,
+) -> Vector6<f64> {
+    Vector6::from_fn(|i, _| {
+        let wbar = command_rad_s[i].clamp(0.0, omega_max_rad_s);
+        (k_omega * wbar - speed_rad_s[i]) / tau_omega_s
+    })
+}
+
+/// Rotor thrusts `f_i = k_f w_i^2` (2), N.
+pub fn thrusts_n(speed_rad_s: &Vector6<f64>, k_f: f64) -> Vector6<f64> {
+    speed_rad_s.map(|w| k_f * w * w)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn effort_matrix_is_equation_6() {
+        let l = 1.0;
+        let k = 3.0811e-7 / 1.2838e-5;
+        let f = effort_matrix(l, k);
+        let s3 = 3f64.sqrt() / 2.0;
+        let expected = Matrix4x6::from_row_slice(&[
+            1.0,
+            1.0,
+            1.0,
+            1.0,
+            1.0,
+            1.0, //
+            l / 2.0,
+            -l / 2.0,
+            -l,
+            -l / 2.0,
+            l / 2.0,
+            l, //
+            -l * s3,
+            -l * s3,
+            0.0,
+            l * s3,
+            l * s3,
+            0.0, //
+            k,
+            -k,
+            k,
+            -k,
+            k,
+            -k,
+        ]);
+        assert!((f - expected).norm() < 1e-15);
+    }
+
+    #[test]
+    fn rotor_commands_are_clamped_and_first_order() {
+        let w = Vector6::repeat(100.0);
+        let cmd = Vector6::new(-50.0, 2000.0, 100.0, 300.0, 0.0, 906.66);
+        let dw = rotor_acceleration(&w, &cmd, 906.66, 1.0, 0.01);
+        assert_eq!(dw[0], (0.0 - 100.0) / 0.01);
+        assert_eq!(dw[1], (906.66 - 100.0) / 0.01);
+        assert_eq!(dw[2], 0.0);
+        assert_eq!(dw[3], 200.0 / 0.01);
+        assert_eq!(dw[5], dw[1]);
+    }
+
+    #[test]
+    fn equal_speeds_give_no_yaw_torque_and_no_net_momentum() {
+        let w = Vector6::repeat(704.0);
+        assert_eq!(signed_sum(&w), 0.0);
+        let efforts = effort_matrix(1.0, 0.024) * thrusts_n(&w, 1.2838e-5);
+        assert!(efforts.fixed_rows::<3>(1).norm() < 1e-12);
+    }
+}

@@ -1,0 +1,273 @@
+//! Plant + controller + mission, stepped on a fixed controller grid.
+//!
+//! The controller samples at `t_k = k T_s` (default `T_s` = 1 ms): it reads the
+//! plant state at `t_k` and its outputs hold over `[t_k, t_k+1)` (MODEL.md
+//! section 7, Timing). Between samples the plant is integrated with RK4 in
+//! substeps of at most `h` (default 1 ms). [`ClosedLoop::advance_to`] accepts
+//! any end time, so a caller's communication grid does not change the
+//! controller's sampling.
+
+use super::history::{History, Sample};
+use crate::control::{Controller, ControllerOutput, Measurement, Mission, Reference};
+use crate::params::{Ambient, ControllerParams, ParamError, VehicleParams, check_positive};
+use crate::physics::{Plant, PlantInput, PlantState};
+use nalgebra::Vector3;
+use serde::{Deserialize, Serialize};
+use std::fmt;
+
+/// Everything a closed-loop run needs besides the plant's ambient.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default)]
+pub struct ClosedLoopConfig {
+    /// The plant's parameters (Table 1).
+    pub vehicle: VehicleParams,
+    /// The controller's parameters (Table 2 and its design model).
+    pub controller: ControllerParams,
+    /// The mission flown.
+    pub mission: Mission,
+    /// Controller sample period `T_s`, s.
+    pub controller_period_s: f64,
+    /// Largest RK4 step `h`, s.
+    pub integration_step_s: f64,
+}
+
+impl Default for ClosedLoopConfig {
+    /// The paper's set-up: Tables 1-2, the nominal mission, 1 ms sampling and RK4 step.
+    fn default() -> Self {
+        Self {
+            vehicle: VehicleParams::default(),
+            controller: ControllerParams::default(),
+            mission: Mission::default(),
+            controller_period_s: 1e-3,
+            integration_step_s: 1e-3,
+        }
+    }
+}
+
+/// Why a closed-loop run stopped.
+#[derive(Debug, Clone, PartialEq)]
+pub enum SimError {
+    /// A parameter was rejected.
+    Param(ParamError),
+    /// The state stopped being finite (divergence) at this time, s.
+    NonFinite {
+        /// Time of the last finite state, s.
+        time_s: f64,
+    },
+    /// `advance_to` was asked to go backwards or to a non-finite time.
+    BadTime {
+        /// The requested end time, s.
+        requested_s: f64,
+        /// The current time, s.
+        current_s: f64,
+    },
+}
+
+impl fmt::Display for SimError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            SimError::Param(e) => e.fmt(f),
+            SimError::NonFinite { time_s } => write!(f, "the state became non-finite after t = {time_s} s"),
+            SimError::BadTime { requested_s, current_s } => {
+                write!(f, "cannot advance from t = {current_s} s to t = {requested_s} s")
+            }
+        }
+    }
+}
+
+impl std::error::Error for SimError {}
+
+impl From<ParamError> for SimError {
+    fn from(e: ParamError) -> Self {
+        SimError::Param(e)
+    }
+}
+
+/// The running closed loop.
+#[derive(Debug, Clone)]
+pub struct ClosedLoop {
+    plant: Plant,
+    controller: Controller,
+    mission: Mission,
+    period_s: f64,
+    h_s: f64,
+    state: PlantState,
+    time_s: f64,
+    samples_taken: u64,
+    held: ControllerOutput,
+    reference: Reference,
+    disturbance_force_g_n: Vector3<f64>,
+    disturbance_torque_b_n_m: Vector3<f64>,
+}
+
+impl ClosedLoop {
+    /// Validates `config` and `ambient` and places the vehicle at the mission's
+    /// start, at rest, level, with its rotors at the plant's hover speed.
+    pub fn new(config: &ClosedLoopConfig, ambient: Ambient) -> Result<Self, ParamError> {
+        check_positive("controller_period_s", config.controller_period_s)?;
+        check_positive("integration_step_s", config.integration_step_s)?;
+        config.mission.validate()?;
+        let plant = Plant::new(config.vehicle.clone(), ambient)?;
+        let controller = Controller::new(config.controller.clone())?;
+        let mission = config.mission.clone();
+        let state = PlantState::at_rest(
+            Vector3::from(mission.start_m),
+            mission.start_heading_rad,
+            plant.hover_rotor_speed_rad_s(),
+        );
+        let reference = mission.reference(0.0);
+        let mut cl = Self {
+            plant,
+            controller,
+            mission,
+            period_s: config.controller_period_s,
+            h_s: config.integration_step_s,
+            state,
+            time_s: 0.0,
+            samples_taken: 0,
+            held: ControllerOutput {
+                rotor_speed_cmd_rad_s: Default::default(),
+                force_cmd_g_n: Vector3::zeros(),
+                force_magnitude_cmd_n: 0.0,
+                torque_cmd_b_n_m: Vector3::zeros(),
+                attitude_cmd: crate::frames::Euler123 {
+                    phi: 0.0,
+                    theta: 0.0,
+                    psi: 0.0,
+                },
+            },
+            reference,
+            disturbance_force_g_n: Vector3::zeros(),
+            disturbance_torque_b_n_m: Vector3::zeros(),
+        };
+        cl.sample_if_due();
+        Ok(cl)
+    }
+
+    /// Current time, s.
+    pub fn time_s(&self) -> f64 {
+        self.time_s
+    }
+    /// Current plant state.
+    pub fn state(&self) -> &PlantState {
+        &self.state
+    }
+    /// The plant model.
+    pub fn plant(&self) -> &Plant {
+        &self.plant
+    }
+    /// The controller output applied now.
+    pub fn held_output(&self) -> &ControllerOutput {
+        &self.held
+    }
+    /// The reference of the last controller sample.
+    pub fn reference(&self) -> &Reference {
+        &self.reference
+    }
+
+    /// Changes the plant's T and p from now on (the controller keeps its own).
+    pub fn set_ambient(&mut self, ambient: Ambient) -> Result<(), ParamError> {
+        self.plant.set_ambient(ambient)
+    }
+
+    /// Sets the external disturbance force (N, `S_G`) and torque (N m, `S_B`).
+    pub fn set_disturbance(&mut self, force_g_n: Vector3<f64>, torque_b_n_m: Vector3<f64>) {
+        self.disturbance_force_g_n = force_g_n;
+        self.disturbance_torque_b_n_m = torque_b_n_m;
+    }
+
+    fn next_sample_time_s(&self) -> f64 {
+        self.samples_taken as f64 * self.period_s
+    }
+
+    /// Runs the controller if the current time is a sample instant not yet taken.
+    fn sample_if_due(&mut self) {
+        let tolerance = 1e-9 * self.period_s;
+        if self.time_s + tolerance >= self.next_sample_time_s() {
+            let t_k = self.next_sample_time_s();
+            self.reference = self.mission.reference(t_k);
+            let y = Measurement {
+                position_m: self.state.position(),
+                velocity_m_s: self.state.velocity(),
+                attitude: self.state.attitude_matrix(),
+                body_rate_rad_s: self.state.body_rate(),
+            };
+            self.held = self.controller.update(&self.reference, &y);
+            self.samples_taken += 1;
+        }
+    }
+
+    /// Advances to `t_end_s` (>= now): the controller samples on its own grid,
+    /// the plant integrates between samples with substeps of at most `h`.
+    pub fn advance_to(&mut self, t_end_s: f64) -> Result<(), SimError> {
+        if !t_end_s.is_finite() || t_end_s < self.time_s {
+            return Err(SimError::BadTime {
+                requested_s: t_end_s,
+                current_s: self.time_s,
+            });
+        }
+        let tolerance = 1e-9 * self.period_s;
+        while self.time_s < t_end_s - tolerance {
+            let next = self.next_sample_time_s();
+            let segment_end = if next < t_end_s + tolerance { next } else { t_end_s };
+            let input = PlantInput {
+                rotor_speed_cmd_rad_s: self.held.rotor_speed_cmd_rad_s,
+                disturbance_force_g_n: self.disturbance_force_g_n,
+                disturbance_torque_b_n_m: self.disturbance_torque_b_n_m,
+            };
+            let new_state = self
+                .plant
+                .advance(&self.state, &input, segment_end - self.time_s, self.h_s);
+            if !new_state.is_finite() {
+                return Err(SimError::NonFinite { time_s: self.time_s });
+            }
+            self.state = new_state;
+            self.time_s = segment_end;
+            self.sample_if_due();
+        }
+        self.time_s = self.time_s.max(t_end_s);
+        Ok(())
+    }
+
+    /// The current instant as a [`Sample`].
+    pub fn sample(&self) -> Sample {
+        let s = &self.state;
+        Sample {
+            time_s: self.time_s,
+            position_m: s.position(),
+            velocity_m_s: s.velocity(),
+            euler: s.euler(),
+            body_rate_rad_s: s.body_rate(),
+            rotor_speed_rad_s: s.rotor_speeds(),
+            rotor_speed_cmd_rad_s: self.held.rotor_speed_cmd_rad_s,
+            force_cmd_g_n: self.held.force_cmd_g_n,
+            force_magnitude_cmd_n: self.held.force_magnitude_cmd_n,
+            torque_cmd_b_n_m: self.held.torque_cmd_b_n_m,
+            reference_m: self.reference.position_m,
+            lift_n: self.plant.lift_n(),
+        }
+    }
+
+    /// Runs `config` at `ambient` from 0 to `duration_s`, recording every
+    /// `output_interval_s` (the first sample at t = 0).
+    pub fn simulate(
+        config: &ClosedLoopConfig,
+        ambient: Ambient,
+        duration_s: f64,
+        output_interval_s: f64,
+    ) -> Result<History, SimError> {
+        check_positive("output_interval_s", output_interval_s)?;
+        check_positive("duration_s", duration_s)?;
+        let mut cl = ClosedLoop::new(config, ambient)?;
+        let n = (duration_s / output_interval_s * (1.0 - 1e-12)).ceil() as usize;
+        let mut history = History {
+            samples: Vec::with_capacity(n + 1),
+        };
+        history.samples.push(cl.sample());
+        for i in 1..=n {
+            cl.advance_to((i as f64 * output_interval_s).min(duration_s))?;
+            history.samples.push(cl.sample());
+        }
+        Ok(history)
+    }
+}

@@ -1,0 +1,8 @@
+//! Time integration and the closed loop (plant + controller + mission).
+
+pub mod closed_loop;
+pub mod history;
+pub mod rk4;
+
+pub use closed_loop::{ClosedLoop, ClosedLoopConfig, SimError};
+pub use history::{History, Sample};
