@@ -12,6 +12,7 @@
 #![warn(missing_docs)]
 
 pub mod control;
+pub mod fmi;
 pub mod frames;
 pub mod params;
 pub mod physics;

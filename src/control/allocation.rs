@@ -4,7 +4,7 @@ use crate::physics::rotors::effort_matrix;
 use nalgebra::{Matrix4, Matrix6x4, Vector4, Vector6};
 
 /// Rotor-speed allocation with the pseudo-inverse `F^T (F F^T)^-1` precomputed.
-#[derive(Debug, Clone, Copy)]
+#[derive(Debug, Clone, Copy, serde::Serialize, serde::Deserialize)]
 pub struct Allocation {
     pseudo_inverse: Matrix6x4<f64>,
     k_f: f64,

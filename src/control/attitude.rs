@@ -21,7 +21,7 @@ pub fn attitude_command(force_cmd_g_n: &Vector3<f64>, heading_cmd_rad: f64) -> (
 }
 
 /// The attitude controller's data: design inertia, lift, CB offset, gains, bound.
-#[derive(Debug, Clone, Copy)]
+#[derive(Debug, Clone, Copy, serde::Serialize, serde::Deserialize)]
 pub struct AttitudeLaw {
     /// Design inertia `J`, kg m^2.
     pub inertia: Matrix3<f64>,

@@ -27,7 +27,7 @@ pub struct Measurement {
 }
 
 /// The controller's outputs, held over a sample period.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct ControllerOutput {
     /// Rotor speed commands `wbar_1..6`, rad/s (44).
     pub rotor_speed_cmd_rad_s: Vector6<f64>,
@@ -42,7 +42,7 @@ pub struct ControllerOutput {
 }
 
 /// The controller with its design model precomputed.
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, serde::Serialize, serde::Deserialize)]
 pub struct Controller {
     params: ControllerParams,
     position: PositionLaw,

@@ -19,7 +19,7 @@ pub struct Leg {
 }
 
 /// Reference for the controller at one instant.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Reference {
     /// Position command `rbar`, m in `S_G`.
     pub position_m: Vector3<f64>,

@@ -5,7 +5,7 @@ use crate::frames::e3;
 use nalgebra::{Matrix3, Vector3};
 
 /// The position controller's data: design mass and lift, gains and force box.
-#[derive(Debug, Clone, Copy)]
+#[derive(Debug, Clone, Copy, serde::Serialize, serde::Deserialize)]
 pub struct PositionLaw {
     /// Design translating mass `m = m_t + m_h` (nominal helium), kg.
     pub mass_kg: f64,

@@ -30,7 +30,7 @@ impl SpheroidCoefficients {
 }
 
 /// Added-mass blocks in `S_B` about B (29)-(30), SI units (kg, kg m, kg m^2).
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct AddedMass {
     /// `M11 = diag(m_, m_, m3_)` (22)-(24), kg.
     pub m11: Matrix3<f64>,

@@ -3,7 +3,7 @@
 use crate::params::{Ambient, VehicleParams};
 
 /// Air and helium densities, kg/m^3.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Densities {
     /// Air density `rho_air`, kg/m^3.
     pub air_kg_m3: f64,

@@ -47,7 +47,7 @@ mod layout {
 /// | 6..10 | body-to-ground unit quaternion `(q_x, q_y, q_z, q_w)`, `D = R(q)^T` | - |
 /// | 10..13 | body rate `Omega` in `S_B` | rad/s |
 /// | 13..19 | rotor speeds `w_1..w_6` | rad/s |
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct PlantState {
     /// The state as one vector, laid out as in the table above.
     pub vector: SVector<f64, STATE_DIM>,
@@ -119,7 +119,7 @@ impl PlantState {
 }
 
 /// Plant inputs.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct PlantInput {
     /// Rotor speed commands `wbar_1..wbar_6`, rad/s (clamped to `[0, wbar_max]`).
     pub rotor_speed_cmd_rad_s: Vector6<f64>,
@@ -143,7 +143,7 @@ impl PlantInput {
 /// The plant at given parameters and ambient, with everything that depends only
 /// on them precomputed (densities, masses, lift, added mass, the inverse
 /// generalized mass, the effort matrix).
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, serde::Serialize, serde::Deserialize)]
 pub struct Plant {
     params: VehicleParams,
     ambient: Ambient,

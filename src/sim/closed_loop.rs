@@ -84,7 +84,7 @@ impl From<ParamError> for SimError {
 }
 
 /// The running closed loop.
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, serde::Serialize, serde::Deserialize)]
 pub struct ClosedLoop {
     plant: Plant,
     controller: Controller,
@@ -92,6 +92,7 @@ pub struct ClosedLoop {
     period_s: f64,
     h_s: f64,
     state: PlantState,
+    start_time_s: f64,
     time_s: f64,
     samples_taken: u64,
     held: ControllerOutput,
@@ -104,6 +105,13 @@ impl ClosedLoop {
     /// Validates `config` and `ambient` and places the vehicle at the mission's
     /// start, at rest, level, with its rotors at the plant's hover speed.
     pub fn new(config: &ClosedLoopConfig, ambient: Ambient) -> Result<Self, ParamError> {
+        Self::new_at(config, ambient, 0.0)
+    }
+
+    /// As [`ClosedLoop::new`], with the clock starting at `start_time_s`: the
+    /// controller samples at `start + k T_s` and the mission starts then.
+    pub fn new_at(config: &ClosedLoopConfig, ambient: Ambient, start_time_s: f64) -> Result<Self, ParamError> {
+        crate::params::check_finite("start_time_s", start_time_s)?;
         check_positive("controller_period_s", config.controller_period_s)?;
         check_positive("integration_step_s", config.integration_step_s)?;
         config.mission.validate()?;
@@ -123,7 +131,8 @@ impl ClosedLoop {
             period_s: config.controller_period_s,
             h_s: config.integration_step_s,
             state,
-            time_s: 0.0,
+            start_time_s,
+            time_s: start_time_s,
             samples_taken: 0,
             held: ControllerOutput {
                 rotor_speed_cmd_rad_s: Default::default(),
@@ -177,7 +186,7 @@ impl ClosedLoop {
     }
 
     fn next_sample_time_s(&self) -> f64 {
-        self.samples_taken as f64 * self.period_s
+        self.start_time_s + self.samples_taken as f64 * self.period_s
     }
 
     /// Runs the controller if the current time is a sample instant not yet taken.
@@ -185,7 +194,7 @@ impl ClosedLoop {
         let tolerance = 1e-9 * self.period_s;
         if self.time_s + tolerance >= self.next_sample_time_s() {
             let t_k = self.next_sample_time_s();
-            self.reference = self.mission.reference(t_k);
+            self.reference = self.mission.reference(t_k - self.start_time_s);
             let y = Measurement {
                 position_m: self.state.position(),
                 velocity_m_s: self.state.velocity(),

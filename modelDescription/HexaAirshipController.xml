@@ -1,0 +1,373 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="2.0" modelName="HexaAirshipController" guid="{b66c3fb0-9f26-1119-d95e-07d30b435a7a}" description="Flight controller of the hexa-rotor airship (dos Santos &amp; Cunha Jr. 2019): saturated position and attitude laws, allocation, waypoint mission" author="hexa-airship developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="hexa_airship 0.1.0" generationDateAndTime="2026-12-12T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+  <CoSimulation modelIdentifier="HexaAirshipController" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
+  <UnitDefinitions>
+    <Unit name="1">
+      <BaseUnit/>
+    </Unit>
+    <Unit name="m">
+      <BaseUnit m="1"/>
+    </Unit>
+    <Unit name="m/s">
+      <BaseUnit m="1" s="-1"/>
+    </Unit>
+    <Unit name="m/s2">
+      <BaseUnit m="1" s="-2"/>
+    </Unit>
+    <Unit name="m3">
+      <BaseUnit m="3"/>
+    </Unit>
+    <Unit name="rad">
+      <BaseUnit rad="1"/>
+      <DisplayUnit name="deg" factor="57.29577951308232" offset="0"/>
+    </Unit>
+    <Unit name="rad/s">
+      <BaseUnit s="-1" rad="1"/>
+      <DisplayUnit name="rpm" factor="9.549296585513721" offset="0"/>
+    </Unit>
+    <Unit name="s">
+      <BaseUnit s="1"/>
+      <DisplayUnit name="ms" factor="1000" offset="0"/>
+    </Unit>
+    <Unit name="1/s">
+      <BaseUnit s="-1"/>
+    </Unit>
+    <Unit name="1/s2">
+      <BaseUnit s="-2"/>
+    </Unit>
+    <Unit name="kg">
+      <BaseUnit kg="1"/>
+    </Unit>
+    <Unit name="kg.m2">
+      <BaseUnit kg="1" m="2"/>
+    </Unit>
+    <Unit name="N">
+      <BaseUnit kg="1" m="1" s="-2"/>
+    </Unit>
+    <Unit name="N.m">
+      <BaseUnit kg="1" m="2" s="-2"/>
+    </Unit>
+    <Unit name="N.s2/rad2">
+      <BaseUnit kg="1" m="1" rad="-2"/>
+    </Unit>
+    <Unit name="N.m.s2/rad2">
+      <BaseUnit kg="1" m="2" rad="-2"/>
+    </Unit>
+    <Unit name="J/(kg.K)">
+      <BaseUnit m="2" s="-2" K="-1"/>
+    </Unit>
+    <Unit name="K">
+      <BaseUnit K="1"/>
+      <DisplayUnit name="degC" factor="1" offset="-273.15"/>
+    </Unit>
+    <Unit name="Pa">
+      <BaseUnit kg="1" m="-1" s="-2"/>
+      <DisplayUnit name="atm" factor="0.000009869232667160129" offset="0"/>
+      <DisplayUnit name="kPa" factor="0.001" offset="0"/>
+    </Unit>
+  </UnitDefinitions>
+  <LogCategories>
+    <Category name="logStatusWarning" description="Calls that return fmi2Warning"/>
+    <Category name="logStatusDiscard" description="Steps that were discarded (divergence)"/>
+    <Category name="logStatusError" description="Calls that return fmi2Error: bad arguments, wrong state, rejected values"/>
+    <Category name="logStatusFatal" description="Calls that return fmi2Fatal"/>
+    <Category name="logCalls" description="Every FMI function call with its arguments"/>
+    <Category name="logAll" description="All of the above"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0" stopTime="150" stepSize="0.001"/>
+  <ModelVariables>
+    <ScalarVariable name="omega_cmd[1]" valueReference="0" description="Rotor speed command wbar_i (43)-(44), component 1" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="omega_cmd[2]" valueReference="1" description="Rotor speed command wbar_i (43)-(44), component 2" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="omega_cmd[3]" valueReference="2" description="Rotor speed command wbar_i (43)-(44), component 3" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="omega_cmd[4]" valueReference="3" description="Rotor speed command wbar_i (43)-(44), component 4" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="omega_cmd[5]" valueReference="4" description="Rotor speed command wbar_i (43)-(44), component 5" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="omega_cmd[6]" valueReference="5" description="Rotor speed command wbar_i (43)-(44), component 6" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="F_cmd" valueReference="6" description="Force magnitude command |Fbar_G| (32)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="T_cmd[1]" valueReference="7" description="Torque command Tbar_c in S_B (37), component 1" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="T_cmd[2]" valueReference="8" description="Torque command Tbar_c in S_B (37), component 2" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="T_cmd[3]" valueReference="9" description="Torque command Tbar_c in S_B (37), component 3" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="F_cmd_G[1]" valueReference="10" description="Force command Fbar_G in S_G (32), component 1" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="F_cmd_G[2]" valueReference="11" description="Force command Fbar_G in S_G (32), component 2" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="F_cmd_G[3]" valueReference="12" description="Force command Fbar_G in S_G (32), component 3" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="phi_cmd" valueReference="13" description="Roll command phibar (40)-(41)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="theta_cmd" valueReference="14" description="Pitch command thetabar (40)-(41)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="r_ref[1]" valueReference="15" description="Position reference rbar in use, component 1" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="r_ref[2]" valueReference="16" description="Position reference rbar in use, component 2" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="r_ref[3]" valueReference="17" description="Position reference rbar in use, component 3" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="psi_ref" valueReference="18" description="Heading reference psibar in use" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="r[1]" valueReference="19" description="Measured position of B in S_G, component 1" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="r[2]" valueReference="20" description="Measured position of B in S_G, component 2" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="r[3]" valueReference="21" description="Measured position of B in S_G, component 3" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="v[1]" valueReference="22" description="Measured velocity in S_G, component 1" causality="input" variability="continuous">
+      <Real unit="m/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="v[2]" valueReference="23" description="Measured velocity in S_G, component 2" causality="input" variability="continuous">
+      <Real unit="m/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="v[3]" valueReference="24" description="Measured velocity in S_G, component 3" causality="input" variability="continuous">
+      <Real unit="m/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="q[1]" valueReference="25" description="Measured attitude: body-to-ground quaternion (q_x, q_y, q_z, q_w), as the plant's output q, component 1" causality="input" variability="continuous">
+      <Real unit="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="q[2]" valueReference="26" description="Measured attitude: body-to-ground quaternion (q_x, q_y, q_z, q_w), as the plant's output q, component 2" causality="input" variability="continuous">
+      <Real unit="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="q[3]" valueReference="27" description="Measured attitude: body-to-ground quaternion (q_x, q_y, q_z, q_w), as the plant's output q, component 3" causality="input" variability="continuous">
+      <Real unit="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="q[4]" valueReference="28" description="Measured attitude: body-to-ground quaternion (q_x, q_y, q_z, q_w), as the plant's output q, component 4" causality="input" variability="continuous">
+      <Real unit="1" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="Omega[1]" valueReference="29" description="Measured body rate in S_B, component 1" causality="input" variability="continuous">
+      <Real unit="rad/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="Omega[2]" valueReference="30" description="Measured body rate in S_B, component 2" causality="input" variability="continuous">
+      <Real unit="rad/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="Omega[3]" valueReference="31" description="Measured body rate in S_B, component 3" causality="input" variability="continuous">
+      <Real unit="rad/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="r_ext[1]" valueReference="32" description="External position reference (used if use_external_reference), component 1" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="r_ext[2]" valueReference="33" description="External position reference (used if use_external_reference), component 2" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="r_ext[3]" valueReference="34" description="External position reference (used if use_external_reference), component 3" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="psi_ext" valueReference="35" description="External heading reference (used if use_external_reference)" causality="input" variability="continuous">
+      <Real unit="rad" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="K1[1]" valueReference="36" description="Position proportional gain K1 (diagonal) (33), component 1" causality="parameter" variability="fixed">
+      <Real unit="1/s2" start="0.5"/>
+    </ScalarVariable>
+    <ScalarVariable name="K1[2]" valueReference="37" description="Position proportional gain K1 (diagonal) (33), component 2" causality="parameter" variability="fixed">
+      <Real unit="1/s2" start="0.2"/>
+    </ScalarVariable>
+    <ScalarVariable name="K1[3]" valueReference="38" description="Position proportional gain K1 (diagonal) (33), component 3" causality="parameter" variability="fixed">
+      <Real unit="1/s2" start="0.7"/>
+    </ScalarVariable>
+    <ScalarVariable name="K2[1]" valueReference="39" description="Position derivative gain K2 (diagonal) (33), component 1" causality="parameter" variability="fixed">
+      <Real unit="1/s" start="2"/>
+    </ScalarVariable>
+    <ScalarVariable name="K2[2]" valueReference="40" description="Position derivative gain K2 (diagonal) (33), component 2" causality="parameter" variability="fixed">
+      <Real unit="1/s" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="K2[3]" valueReference="41" description="Position derivative gain K2 (diagonal) (33), component 3" causality="parameter" variability="fixed">
+      <Real unit="1/s" start="3"/>
+    </ScalarVariable>
+    <ScalarVariable name="K3[1]" valueReference="42" description="Attitude proportional gain K3 (diagonal) (38), component 1" causality="parameter" variability="fixed">
+      <Real unit="1/s2" start="20"/>
+    </ScalarVariable>
+    <ScalarVariable name="K3[2]" valueReference="43" description="Attitude proportional gain K3 (diagonal) (38), component 2" causality="parameter" variability="fixed">
+      <Real unit="1/s2" start="50"/>
+    </ScalarVariable>
+    <ScalarVariable name="K3[3]" valueReference="44" description="Attitude proportional gain K3 (diagonal) (38), component 3" causality="parameter" variability="fixed">
+      <Real unit="1/s2" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="K4[1]" valueReference="45" description="Attitude derivative gain K4 (diagonal) (38), component 1" causality="parameter" variability="fixed">
+      <Real unit="1/s" start="10"/>
+    </ScalarVariable>
+    <ScalarVariable name="K4[2]" valueReference="46" description="Attitude derivative gain K4 (diagonal) (38), component 2" causality="parameter" variability="fixed">
+      <Real unit="1/s" start="20"/>
+    </ScalarVariable>
+    <ScalarVariable name="K4[3]" valueReference="47" description="Attitude derivative gain K4 (diagonal) (38), component 3" causality="parameter" variability="fixed">
+      <Real unit="1/s" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="T_max[1]" valueReference="48" description="Torque command bound T_max (37), component 1" causality="parameter" variability="fixed">
+      <Real unit="N.m" start="16.3"/>
+    </ScalarVariable>
+    <ScalarVariable name="T_max[2]" valueReference="49" description="Torque command bound T_max (37), component 2" causality="parameter" variability="fixed">
+      <Real unit="N.m" start="14.1"/>
+    </ScalarVariable>
+    <ScalarVariable name="T_max[3]" valueReference="50" description="Torque command bound T_max (37), component 3" causality="parameter" variability="fixed">
+      <Real unit="N.m" start="0.58"/>
+    </ScalarVariable>
+    <ScalarVariable name="F_min[1]" valueReference="51" description="Lower force command bound F_min in S_G (32), component 1" causality="parameter" variability="fixed">
+      <Real unit="N" start="-5.8"/>
+    </ScalarVariable>
+    <ScalarVariable name="F_min[2]" valueReference="52" description="Lower force command bound F_min in S_G (32), component 2" causality="parameter" variability="fixed">
+      <Real unit="N" start="-5.8"/>
+    </ScalarVariable>
+    <ScalarVariable name="F_min[3]" valueReference="53" description="Lower force command bound F_min in S_G (32), component 3" causality="parameter" variability="fixed">
+      <Real unit="N" start="2.7"/>
+    </ScalarVariable>
+    <ScalarVariable name="F_max[1]" valueReference="54" description="Upper force command bound F_max in S_G (32), component 1" causality="parameter" variability="fixed">
+      <Real unit="N" start="5.8"/>
+    </ScalarVariable>
+    <ScalarVariable name="F_max[2]" valueReference="55" description="Upper force command bound F_max in S_G (32), component 2" causality="parameter" variability="fixed">
+      <Real unit="N" start="5.8"/>
+    </ScalarVariable>
+    <ScalarVariable name="F_max[3]" valueReference="56" description="Upper force command bound F_max in S_G (32), component 3" causality="parameter" variability="fixed">
+      <Real unit="N" start="54.6"/>
+    </ScalarVariable>
+    <ScalarVariable name="T_nom" valueReference="57" description="Temperature the controller assumes (its design densities, Section 5)" causality="parameter" variability="fixed">
+      <Real unit="K" displayUnit="degC" start="293.15"/>
+    </ScalarVariable>
+    <ScalarVariable name="p_nom" valueReference="58" description="Pressure the controller assumes (its design densities, Section 5)" causality="parameter" variability="fixed">
+      <Real unit="Pa" displayUnit="atm" start="101325"/>
+    </ScalarVariable>
+    <ScalarVariable name="k_f" valueReference="59" description="Thrust coefficient k_f, f_i = k_f w_i^2 (2)" causality="parameter" variability="fixed">
+      <Real unit="N.s2/rad2" start="0.000012838"/>
+    </ScalarVariable>
+    <ScalarVariable name="k_tau" valueReference="60" description="Reaction-torque coefficient k_tau, tau_i = k_tau w_i^2 (3)" causality="parameter" variability="fixed">
+      <Real unit="N.m.s2/rad2" start="0.00000030811"/>
+    </ScalarVariable>
+    <ScalarVariable name="omega_max" valueReference="61" description="Largest rotor speed command wbar_max (4)" causality="parameter" variability="fixed">
+      <Real unit="rad/s" start="906.66"/>
+    </ScalarVariable>
+    <ScalarVariable name="k_omega" valueReference="62" description="Rotor speed coefficient k_omega (4)" causality="parameter" variability="fixed">
+      <Real unit="1" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="tau_omega" valueReference="63" description="Rotor time constant tau_omega (4)" causality="parameter" variability="fixed">
+      <Real unit="s" start="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="l" valueReference="64" description="Arm length l (6)" causality="parameter" variability="fixed">
+      <Real unit="m" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="V" valueReference="65" description="Balloon volume V, for lift and helium mass (7)" causality="parameter" variability="fixed">
+      <Real unit="m3" start="5.3"/>
+    </ScalarVariable>
+    <ScalarVariable name="d" valueReference="66" description="Distance of the centre of buoyancy above the centre of mass (9)" causality="parameter" variability="fixed">
+      <Real unit="m" start="0.85"/>
+    </ScalarVariable>
+    <ScalarVariable name="a" valueReference="67" description="Equatorial semi-axis a of the oblate spheroid (23)-(28)" causality="parameter" variability="fixed">
+      <Real unit="m" start="1.25"/>
+    </ScalarVariable>
+    <ScalarVariable name="b" valueReference="68" description="Polar semi-axis b of the oblate spheroid, b &lt; a (23)-(28)" causality="parameter" variability="fixed">
+      <Real unit="m" start="0.8"/>
+    </ScalarVariable>
+    <ScalarVariable name="J[1]" valueReference="69" description="Principal inertia J about B in S_B (Table 1), component 1" causality="parameter" variability="fixed">
+      <Real unit="kg.m2" start="2.0633"/>
+    </ScalarVariable>
+    <ScalarVariable name="J[2]" valueReference="70" description="Principal inertia J about B in S_B (Table 1), component 2" causality="parameter" variability="fixed">
+      <Real unit="kg.m2" start="2.0651"/>
+    </ScalarVariable>
+    <ScalarVariable name="J[3]" valueReference="71" description="Principal inertia J about B in S_B (Table 1), component 3" causality="parameter" variability="fixed">
+      <Real unit="kg.m2" start="1.9556"/>
+    </ScalarVariable>
+    <ScalarVariable name="J_r" valueReference="72" description="Rotor moment of inertia J_r (17)" causality="parameter" variability="fixed">
+      <Real unit="kg.m2" start="0.001"/>
+    </ScalarVariable>
+    <ScalarVariable name="m_t" valueReference="73" description="Total empty mass m_t (without helium)" causality="parameter" variability="fixed">
+      <Real unit="kg" start="9.392"/>
+    </ScalarVariable>
+    <ScalarVariable name="g" valueReference="74" description="Gravitational acceleration g" causality="parameter" variability="fixed">
+      <Real unit="m/s2" start="9.81"/>
+    </ScalarVariable>
+    <ScalarVariable name="R_air" valueReference="75" description="Specific gas constant of air (56)" causality="parameter" variability="fixed">
+      <Real unit="J/(kg.K)" start="286.9"/>
+    </ScalarVariable>
+    <ScalarVariable name="R_helium" valueReference="76" description="Specific gas constant of helium (56)" causality="parameter" variability="fixed">
+      <Real unit="J/(kg.K)" start="2077"/>
+    </ScalarVariable>
+    <ScalarVariable name="r_start[1]" valueReference="77" description="Initial position of B in S_G (the vehicle starts there at rest, level), component 1" causality="parameter" variability="fixed">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="r_start[2]" valueReference="78" description="Initial position of B in S_G (the vehicle starts there at rest, level), component 2" causality="parameter" variability="fixed">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="r_start[3]" valueReference="79" description="Initial position of B in S_G (the vehicle starts there at rest, level), component 3" causality="parameter" variability="fixed">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="psi_start" valueReference="80" description="Initial heading psi" causality="parameter" variability="fixed">
+      <Real unit="rad" displayUnit="deg" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="mission" valueReference="81" description="Mission legs as JSON: [{&quot;target_m&quot;:[x,y,z],&quot;speed_m_s&quot;:v,&quot;hold_s&quot;:t,&quot;heading_rad&quot;:psi}, ...]; empty: the nominal mission of MODEL.md section 8" causality="parameter" variability="fixed">
+      <String start=""/>
+    </ScalarVariable>
+    <ScalarVariable name="use_external_reference" valueReference="82" description="Follow r_ext, psi_ext instead of the mission" causality="parameter" variability="fixed">
+      <Boolean start="false"/>
+    </ScalarVariable>
+  </ModelVariables>
+  <ModelStructure>
+    <Outputs>
+      <Unknown index="1" dependencies="20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36"/>
+      <Unknown index="2" dependencies="20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36"/>
+      <Unknown index="3" dependencies="20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36"/>
+      <Unknown index="4" dependencies="20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36"/>
+      <Unknown index="5" dependencies="20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36"/>
+      <Unknown index="6" dependencies="20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36"/>
+      <Unknown index="7" dependencies="20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36"/>
+      <Unknown index="8" dependencies="20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36"/>
+      <Unknown index="9" dependencies="20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36"/>
+      <Unknown index="10" dependencies="20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36"/>
+      <Unknown index="11" dependencies="20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36"/>
+      <Unknown index="12" dependencies="20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36"/>
+      <Unknown index="13" dependencies="20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36"/>
+      <Unknown index="14" dependencies="20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36"/>
+      <Unknown index="15" dependencies="20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36"/>
+      <Unknown index="16" dependencies="20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36"/>
+      <Unknown index="17" dependencies="20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36"/>
+      <Unknown index="18" dependencies="20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36"/>
+      <Unknown index="19" dependencies="20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36"/>
+    </Outputs>
+    <InitialUnknowns>
+      <Unknown index="1"/>
+      <Unknown index="2"/>
+      <Unknown index="3"/>
+      <Unknown index="4"/>
+      <Unknown index="5"/>
+      <Unknown index="6"/>
+      <Unknown index="7"/>
+      <Unknown index="8"/>
+      <Unknown index="9"/>
+      <Unknown index="10"/>
+      <Unknown index="11"/>
+      <Unknown index="12"/>
+      <Unknown index="13"/>
+      <Unknown index="14"/>
+      <Unknown index="15"/>
+      <Unknown index="16"/>
+      <Unknown index="17"/>
+      <Unknown index="18"/>
+      <Unknown index="19"/>
+    </InitialUnknowns>
+  </ModelStructure>
+</fmiModelDescription>

@@ -1,0 +1,324 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="2.0" modelName="HexaAirshipPlant" guid="{a5e3e737-dd17-3865-f0f3-3988bc6f9884}" description="Hexa-rotor airship plant (dos Santos &amp; Cunha Jr. 2019): rigid body with rotor dynamics, aerostatics and oblate-spheroid added mass" author="hexa-airship developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="hexa_airship 0.1.0" generationDateAndTime="2026-12-12T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+  <CoSimulation modelIdentifier="HexaAirshipPlant" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
+  <UnitDefinitions>
+    <Unit name="1">
+      <BaseUnit/>
+    </Unit>
+    <Unit name="m">
+      <BaseUnit m="1"/>
+    </Unit>
+    <Unit name="m/s">
+      <BaseUnit m="1" s="-1"/>
+    </Unit>
+    <Unit name="m/s2">
+      <BaseUnit m="1" s="-2"/>
+    </Unit>
+    <Unit name="m3">
+      <BaseUnit m="3"/>
+    </Unit>
+    <Unit name="rad">
+      <BaseUnit rad="1"/>
+      <DisplayUnit name="deg" factor="57.29577951308232" offset="0"/>
+    </Unit>
+    <Unit name="rad/s">
+      <BaseUnit s="-1" rad="1"/>
+      <DisplayUnit name="rpm" factor="9.549296585513721" offset="0"/>
+    </Unit>
+    <Unit name="s">
+      <BaseUnit s="1"/>
+      <DisplayUnit name="ms" factor="1000" offset="0"/>
+    </Unit>
+    <Unit name="kg">
+      <BaseUnit kg="1"/>
+    </Unit>
+    <Unit name="kg.m2">
+      <BaseUnit kg="1" m="2"/>
+    </Unit>
+    <Unit name="kg/m3">
+      <BaseUnit kg="1" m="-3"/>
+    </Unit>
+    <Unit name="N">
+      <BaseUnit kg="1" m="1" s="-2"/>
+    </Unit>
+    <Unit name="N.m">
+      <BaseUnit kg="1" m="2" s="-2"/>
+    </Unit>
+    <Unit name="N.s2/rad2">
+      <BaseUnit kg="1" m="1" rad="-2"/>
+    </Unit>
+    <Unit name="N.m.s2/rad2">
+      <BaseUnit kg="1" m="2" rad="-2"/>
+    </Unit>
+    <Unit name="J/(kg.K)">
+      <BaseUnit m="2" s="-2" K="-1"/>
+    </Unit>
+    <Unit name="K">
+      <BaseUnit K="1"/>
+      <DisplayUnit name="degC" factor="1" offset="-273.15"/>
+    </Unit>
+    <Unit name="Pa">
+      <BaseUnit kg="1" m="-1" s="-2"/>
+      <DisplayUnit name="atm" factor="0.000009869232667160129" offset="0"/>
+      <DisplayUnit name="kPa" factor="0.001" offset="0"/>
+    </Unit>
+  </UnitDefinitions>
+  <LogCategories>
+    <Category name="logStatusWarning" description="Calls that return fmi2Warning"/>
+    <Category name="logStatusDiscard" description="Steps that were discarded (divergence)"/>
+    <Category name="logStatusError" description="Calls that return fmi2Error: bad arguments, wrong state, rejected values"/>
+    <Category name="logStatusFatal" description="Calls that return fmi2Fatal"/>
+    <Category name="logCalls" description="Every FMI function call with its arguments"/>
+    <Category name="logAll" description="All of the above"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0" stopTime="10" stepSize="0.001"/>
+  <ModelVariables>
+    <ScalarVariable name="r[1]" valueReference="0" description="Position of B in S_G (z up), component 1" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="r[2]" valueReference="1" description="Position of B in S_G (z up), component 2" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="r[3]" valueReference="2" description="Position of B in S_G (z up), component 3" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="v[1]" valueReference="3" description="Velocity of B in S_G, component 1" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="v[2]" valueReference="4" description="Velocity of B in S_G, component 2" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="v[3]" valueReference="5" description="Velocity of B in S_G, component 3" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="phi" valueReference="6" description="Roll angle phi, 1-2-3 Euler sequence" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="theta" valueReference="7" description="Pitch angle theta, 1-2-3 Euler sequence" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="psi" valueReference="8" description="Yaw angle psi, 1-2-3 Euler sequence" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="q[1]" valueReference="9" description="Attitude as the body-to-ground unit quaternion (q_x, q_y, q_z, q_w); D^{B/G} = R(q)^T, component 1" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="q[2]" valueReference="10" description="Attitude as the body-to-ground unit quaternion (q_x, q_y, q_z, q_w); D^{B/G} = R(q)^T, component 2" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="q[3]" valueReference="11" description="Attitude as the body-to-ground unit quaternion (q_x, q_y, q_z, q_w); D^{B/G} = R(q)^T, component 3" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="q[4]" valueReference="12" description="Attitude as the body-to-ground unit quaternion (q_x, q_y, q_z, q_w); D^{B/G} = R(q)^T, component 4" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="Omega[1]" valueReference="13" description="Body rate Omega of S_B relative to S_G, in S_B, component 1" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="Omega[2]" valueReference="14" description="Body rate Omega of S_B relative to S_G, in S_B, component 2" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="Omega[3]" valueReference="15" description="Body rate Omega of S_B relative to S_G, in S_B, component 3" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="omega[1]" valueReference="16" description="Rotor speed w_i (4), component 1" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="omega[2]" valueReference="17" description="Rotor speed w_i (4), component 2" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="omega[3]" valueReference="18" description="Rotor speed w_i (4), component 3" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="omega[4]" valueReference="19" description="Rotor speed w_i (4), component 4" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="omega[5]" valueReference="20" description="Rotor speed w_i (4), component 5" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="omega[6]" valueReference="21" description="Rotor speed w_i (4), component 6" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="F_b" valueReference="22" description="Aerostatic lift V g rho_air (7)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="rho_air" valueReference="23" description="Air density p/(R_air T) (56)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="kg/m3"/>
+    </ScalarVariable>
+    <ScalarVariable name="rho_helium" valueReference="24" description="Helium density p/(R_helium T) (56)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="kg/m3"/>
+    </ScalarVariable>
+    <ScalarVariable name="omega_hover" valueReference="25" description="Rotor speed that balances m g - F_b at the current ambient" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="omega_cmd[1]" valueReference="26" description="Rotor speed command wbar_i, clamped by the plant to [0, omega_max] (4); start: nominal hover, component 1" causality="input" variability="continuous">
+      <Real unit="rad/s" start="703.7521604832515"/>
+    </ScalarVariable>
+    <ScalarVariable name="omega_cmd[2]" valueReference="27" description="Rotor speed command wbar_i, clamped by the plant to [0, omega_max] (4); start: nominal hover, component 2" causality="input" variability="continuous">
+      <Real unit="rad/s" start="703.7521604832515"/>
+    </ScalarVariable>
+    <ScalarVariable name="omega_cmd[3]" valueReference="28" description="Rotor speed command wbar_i, clamped by the plant to [0, omega_max] (4); start: nominal hover, component 3" causality="input" variability="continuous">
+      <Real unit="rad/s" start="703.7521604832515"/>
+    </ScalarVariable>
+    <ScalarVariable name="omega_cmd[4]" valueReference="29" description="Rotor speed command wbar_i, clamped by the plant to [0, omega_max] (4); start: nominal hover, component 4" causality="input" variability="continuous">
+      <Real unit="rad/s" start="703.7521604832515"/>
+    </ScalarVariable>
+    <ScalarVariable name="omega_cmd[5]" valueReference="30" description="Rotor speed command wbar_i, clamped by the plant to [0, omega_max] (4); start: nominal hover, component 5" causality="input" variability="continuous">
+      <Real unit="rad/s" start="703.7521604832515"/>
+    </ScalarVariable>
+    <ScalarVariable name="omega_cmd[6]" valueReference="31" description="Rotor speed command wbar_i, clamped by the plant to [0, omega_max] (4); start: nominal hover, component 6" causality="input" variability="continuous">
+      <Real unit="rad/s" start="703.7521604832515"/>
+    </ScalarVariable>
+    <ScalarVariable name="F_dist[1]" valueReference="32" description="External disturbance force F_d in S_G (13), component 1" causality="input" variability="continuous">
+      <Real unit="N" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="F_dist[2]" valueReference="33" description="External disturbance force F_d in S_G (13), component 2" causality="input" variability="continuous">
+      <Real unit="N" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="F_dist[3]" valueReference="34" description="External disturbance force F_d in S_G (13), component 3" causality="input" variability="continuous">
+      <Real unit="N" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="T_dist[1]" valueReference="35" description="External disturbance torque T_d in S_B (17), component 1" causality="input" variability="continuous">
+      <Real unit="N.m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="T_dist[2]" valueReference="36" description="External disturbance torque T_d in S_B (17), component 2" causality="input" variability="continuous">
+      <Real unit="N.m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="T_dist[3]" valueReference="37" description="External disturbance torque T_d in S_B (17), component 3" causality="input" variability="continuous">
+      <Real unit="N.m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="T_amb" valueReference="38" description="Ambient temperature T of the plant's air and helium (56); tunable, effective from the next step" causality="parameter" variability="tunable">
+      <Real unit="K" displayUnit="degC" start="293.15"/>
+    </ScalarVariable>
+    <ScalarVariable name="p_amb" valueReference="39" description="Ambient pressure p of the plant's air and helium (56); tunable, effective from the next step" causality="parameter" variability="tunable">
+      <Real unit="Pa" displayUnit="atm" start="101325"/>
+    </ScalarVariable>
+    <ScalarVariable name="k_f" valueReference="40" description="Thrust coefficient k_f, f_i = k_f w_i^2 (2)" causality="parameter" variability="fixed">
+      <Real unit="N.s2/rad2" start="0.000012838"/>
+    </ScalarVariable>
+    <ScalarVariable name="k_tau" valueReference="41" description="Reaction-torque coefficient k_tau, tau_i = k_tau w_i^2 (3)" causality="parameter" variability="fixed">
+      <Real unit="N.m.s2/rad2" start="0.00000030811"/>
+    </ScalarVariable>
+    <ScalarVariable name="omega_max" valueReference="42" description="Largest rotor speed command wbar_max (4)" causality="parameter" variability="fixed">
+      <Real unit="rad/s" start="906.66"/>
+    </ScalarVariable>
+    <ScalarVariable name="k_omega" valueReference="43" description="Rotor speed coefficient k_omega (4)" causality="parameter" variability="fixed">
+      <Real unit="1" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="tau_omega" valueReference="44" description="Rotor time constant tau_omega (4)" causality="parameter" variability="fixed">
+      <Real unit="s" start="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="l" valueReference="45" description="Arm length l (6)" causality="parameter" variability="fixed">
+      <Real unit="m" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="V" valueReference="46" description="Balloon volume V, for lift and helium mass (7)" causality="parameter" variability="fixed">
+      <Real unit="m3" start="5.3"/>
+    </ScalarVariable>
+    <ScalarVariable name="d" valueReference="47" description="Distance of the centre of buoyancy above the centre of mass (9)" causality="parameter" variability="fixed">
+      <Real unit="m" start="0.85"/>
+    </ScalarVariable>
+    <ScalarVariable name="a" valueReference="48" description="Equatorial semi-axis a of the oblate spheroid (23)-(28)" causality="parameter" variability="fixed">
+      <Real unit="m" start="1.25"/>
+    </ScalarVariable>
+    <ScalarVariable name="b" valueReference="49" description="Polar semi-axis b of the oblate spheroid, b &lt; a (23)-(28)" causality="parameter" variability="fixed">
+      <Real unit="m" start="0.8"/>
+    </ScalarVariable>
+    <ScalarVariable name="J[1]" valueReference="50" description="Principal inertia J about B in S_B (Table 1), component 1" causality="parameter" variability="fixed">
+      <Real unit="kg.m2" start="2.0633"/>
+    </ScalarVariable>
+    <ScalarVariable name="J[2]" valueReference="51" description="Principal inertia J about B in S_B (Table 1), component 2" causality="parameter" variability="fixed">
+      <Real unit="kg.m2" start="2.0651"/>
+    </ScalarVariable>
+    <ScalarVariable name="J[3]" valueReference="52" description="Principal inertia J about B in S_B (Table 1), component 3" causality="parameter" variability="fixed">
+      <Real unit="kg.m2" start="1.9556"/>
+    </ScalarVariable>
+    <ScalarVariable name="J_r" valueReference="53" description="Rotor moment of inertia J_r (17)" causality="parameter" variability="fixed">
+      <Real unit="kg.m2" start="0.001"/>
+    </ScalarVariable>
+    <ScalarVariable name="m_t" valueReference="54" description="Total empty mass m_t (without helium)" causality="parameter" variability="fixed">
+      <Real unit="kg" start="9.392"/>
+    </ScalarVariable>
+    <ScalarVariable name="g" valueReference="55" description="Gravitational acceleration g" causality="parameter" variability="fixed">
+      <Real unit="m/s2" start="9.81"/>
+    </ScalarVariable>
+    <ScalarVariable name="R_air" valueReference="56" description="Specific gas constant of air (56)" causality="parameter" variability="fixed">
+      <Real unit="J/(kg.K)" start="286.9"/>
+    </ScalarVariable>
+    <ScalarVariable name="R_helium" valueReference="57" description="Specific gas constant of helium (56)" causality="parameter" variability="fixed">
+      <Real unit="J/(kg.K)" start="2077"/>
+    </ScalarVariable>
+    <ScalarVariable name="r_start[1]" valueReference="58" description="Initial position of B in S_G (the vehicle starts there at rest, level), component 1" causality="parameter" variability="fixed">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="r_start[2]" valueReference="59" description="Initial position of B in S_G (the vehicle starts there at rest, level), component 2" causality="parameter" variability="fixed">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="r_start[3]" valueReference="60" description="Initial position of B in S_G (the vehicle starts there at rest, level), component 3" causality="parameter" variability="fixed">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="psi_start" valueReference="61" description="Initial heading psi" causality="parameter" variability="fixed">
+      <Real unit="rad" displayUnit="deg" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="h" valueReference="62" description="Largest RK4 step inside a communication step" causality="parameter" variability="fixed">
+      <Real unit="s" displayUnit="ms" start="0.001"/>
+    </ScalarVariable>
+  </ModelVariables>
+  <ModelStructure>
+    <Outputs>
+      <Unknown index="1" dependencies=""/>
+      <Unknown index="2" dependencies=""/>
+      <Unknown index="3" dependencies=""/>
+      <Unknown index="4" dependencies=""/>
+      <Unknown index="5" dependencies=""/>
+      <Unknown index="6" dependencies=""/>
+      <Unknown index="7" dependencies=""/>
+      <Unknown index="8" dependencies=""/>
+      <Unknown index="9" dependencies=""/>
+      <Unknown index="10" dependencies=""/>
+      <Unknown index="11" dependencies=""/>
+      <Unknown index="12" dependencies=""/>
+      <Unknown index="13" dependencies=""/>
+      <Unknown index="14" dependencies=""/>
+      <Unknown index="15" dependencies=""/>
+      <Unknown index="16" dependencies=""/>
+      <Unknown index="17" dependencies=""/>
+      <Unknown index="18" dependencies=""/>
+      <Unknown index="19" dependencies=""/>
+      <Unknown index="20" dependencies=""/>
+      <Unknown index="21" dependencies=""/>
+      <Unknown index="22" dependencies=""/>
+      <Unknown index="23" dependencies=""/>
+      <Unknown index="24" dependencies=""/>
+      <Unknown index="25" dependencies=""/>
+      <Unknown index="26" dependencies=""/>
+    </Outputs>
+    <InitialUnknowns>
+      <Unknown index="1"/>
+      <Unknown index="2"/>
+      <Unknown index="3"/>
+      <Unknown index="4"/>
+      <Unknown index="5"/>
+      <Unknown index="6"/>
+      <Unknown index="7"/>
+      <Unknown index="8"/>
+      <Unknown index="9"/>
+      <Unknown index="10"/>
+      <Unknown index="11"/>
+      <Unknown index="12"/>
+      <Unknown index="13"/>
+      <Unknown index="14"/>
+      <Unknown index="15"/>
+      <Unknown index="16"/>
+      <Unknown index="17"/>
+      <Unknown index="18"/>
+      <Unknown index="19"/>
+      <Unknown index="20"/>
+      <Unknown index="21"/>
+      <Unknown index="22"/>
+      <Unknown index="23"/>
+      <Unknown index="24"/>
+      <Unknown index="25"/>
+      <Unknown index="26"/>
+    </InitialUnknowns>
+  </ModelStructure>
+</fmiModelDescription>

@@ -1,0 +1,178 @@
+//! `HexaAirship`: plant + controller + mission in one FMU. The controller
+//! samples at its own period `Ts`, independent of the communication step.
+
+use super::common::{
+    ambient_parameters, check_state, controller_parameters, mission_legs_parameter, mission_parameters, plant_outputs,
+    vehicle_parameters,
+};
+use crate::fmi::model::{DefaultExperiment, FmuModel, StepError};
+use crate::fmi::model_description::{MetaCell, ModelMeta};
+use crate::fmi::table::{RealAttrs, TableBuilder, Variability, VariableTable};
+use crate::params::Ambient;
+use crate::sim::{ClosedLoop, ClosedLoopConfig, SimError};
+use nalgebra::Vector3;
+use serde::{Deserialize, Serialize};
+
+/// The closed-loop FMU's data.
+#[derive(Clone, Serialize, Deserialize)]
+pub struct ClosedLoopFmu {
+    config: ClosedLoopConfig,
+    ambient: Ambient,
+    disturbance_force_g_n: Vector3<f64>,
+    disturbance_torque_b_n_m: Vector3<f64>,
+    running: ClosedLoop,
+}
+
+impl FmuModel for ClosedLoopFmu {
+    const MODEL_IDENTIFIER: &'static str = "HexaAirship";
+    const DESCRIPTION: &'static str =
+        "Hexa-rotor airship with its flight controller and waypoint mission (dos Santos & Cunha Jr. 2019), closed loop";
+
+    fn build_table() -> VariableTable<Self> {
+        let mut b = TableBuilder::<Self>::default();
+        let mut outputs = plant_outputs(&mut b, |m| (m.running.plant(), m.running.state()));
+        outputs.extend(b.output(
+            "omega_cmd",
+            6,
+            RealAttrs::unit("rad/s"),
+            "Rotor speed command wbar_i applied now (43)-(44)",
+            |m, i| m.running.held_output().rotor_speed_cmd_rad_s[i],
+        ));
+        outputs.extend(b.output(
+            "F_cmd",
+            1,
+            RealAttrs::unit("N"),
+            "Force magnitude command |Fbar_G| (32)",
+            |m, _| m.running.held_output().force_magnitude_cmd_n,
+        ));
+        outputs.extend(b.output(
+            "T_cmd",
+            3,
+            RealAttrs::unit("N.m"),
+            "Torque command Tbar_c in S_B (37)",
+            |m, i| m.running.held_output().torque_cmd_b_n_m[i],
+        ));
+        outputs.extend(b.output(
+            "r_ref",
+            3,
+            RealAttrs::unit("m"),
+            "Position reference rbar of the last controller sample",
+            |m, i| m.running.reference().position_m[i],
+        ));
+        b.input(
+            "F_dist",
+            &[0.0; 3],
+            RealAttrs::unit("N"),
+            "External disturbance force F_d in S_G (13)",
+            |m, i| m.disturbance_force_g_n[i],
+            |m, i, x| {
+                m.disturbance_force_g_n[i] = x;
+                m.running
+                    .set_disturbance(m.disturbance_force_g_n, m.disturbance_torque_b_n_m);
+                Ok(())
+            },
+        );
+        b.input(
+            "T_dist",
+            &[0.0; 3],
+            RealAttrs::unit("N.m"),
+            "External disturbance torque T_d in S_B (17)",
+            |m, i| m.disturbance_torque_b_n_m[i],
+            |m, i, x| {
+                m.disturbance_torque_b_n_m[i] = x;
+                m.running
+                    .set_disturbance(m.disturbance_force_g_n, m.disturbance_torque_b_n_m);
+                Ok(())
+            },
+        );
+        b.depends(&outputs, &[]);
+        ambient_parameters(&mut b, (|m| &m.ambient, |m| &mut m.ambient));
+        vehicle_parameters(&mut b, (|m| &m.config.vehicle, |m| &mut m.config.vehicle));
+        controller_parameters(&mut b, (|m| &m.config.controller, |m| &mut m.config.controller));
+        mission_parameters(&mut b, (|m| &m.config.mission, |m| &mut m.config.mission));
+        mission_legs_parameter(&mut b, (|m| &m.config.mission, |m| &mut m.config.mission));
+        b.parameter(
+            "h",
+            &[1e-3],
+            Variability::Fixed,
+            RealAttrs::unit("s").display("ms"),
+            "Largest RK4 step",
+            |m, _| m.config.integration_step_s,
+            |m, _, x| {
+                m.config.integration_step_s = x;
+                Ok(())
+            },
+        );
+        b.parameter(
+            "Ts",
+            &[1e-3],
+            Variability::Fixed,
+            RealAttrs::unit("s").display("ms"),
+            "Controller sample period (independent of the communication step; stable below about 9 ms)",
+            |m, _| m.config.controller_period_s,
+            |m, _, x| {
+                m.config.controller_period_s = x;
+                Ok(())
+            },
+        );
+        b.build()
+    }
+
+    fn meta() -> &'static ModelMeta<Self> {
+        static META: MetaCell<ClosedLoopFmu> = MetaCell::new();
+        META.get_or_build(Self::build_table)
+    }
+
+    fn default_experiment() -> DefaultExperiment {
+        DefaultExperiment {
+            start_time_s: 0.0,
+            stop_time_s: 150.0,
+            step_size_s: 0.01,
+        }
+    }
+
+    fn new() -> Self {
+        let config = ClosedLoopConfig::default();
+        let running = match ClosedLoop::new(&config, Ambient::NOMINAL) {
+            Ok(r) => r,
+            Err(e) => unreachable!("the paper's set-up is valid: {e}"),
+        };
+        Self {
+            config,
+            ambient: Ambient::NOMINAL,
+            disturbance_force_g_n: Vector3::zeros(),
+            disturbance_torque_b_n_m: Vector3::zeros(),
+            running,
+        }
+    }
+
+    fn initialize(&mut self, start_time_s: f64) -> Result<(), String> {
+        // The controller's design model is the plant's Table 1; only its
+        // densities differ (T_nom, p_nom).
+        self.config.controller.design_vehicle = self.config.vehicle.clone();
+        self.running = ClosedLoop::new_at(&self.config, self.ambient, start_time_s).map_err(|e| e.to_string())?;
+        self.running
+            .set_disturbance(self.disturbance_force_g_n, self.disturbance_torque_b_n_m);
+        Ok(())
+    }
+
+    fn apply_tunables(&mut self) -> Result<(), String> {
+        self.running.set_ambient(self.ambient).map_err(|e| e.to_string())
+    }
+
+    fn do_step(&mut self, t_s: f64, dt_s: f64) -> Result<(), StepError> {
+        match self.running.advance_to(t_s + dt_s) {
+            Ok(()) => check_state(self.running.state()).map_err(StepError::Diverged),
+            Err(SimError::NonFinite { time_s }) => Err(StepError::Diverged(format!(
+                "the state stopped being finite after t = {time_s} s"
+            ))),
+            Err(e) => Err(StepError::Failed(e.to_string())),
+        }
+    }
+
+    fn documentation_html() -> &'static str {
+        "<p>The plant of HexaAirshipPlant and the controller of HexaAirshipController coupled inside one FMU, the controller sampled every Ts \
+         (default 1 ms, as in the paper) on its own grid, whatever the communication step; the plant is integrated with RK4 (step at most h) between samples. \
+         The controller's design model uses the same Table 1 parameters, at T_nom and p_nom.</p>"
+    }
+}

@@ -1,0 +1,309 @@
+//! `HexaAirshipController`: the flight control system and the mission
+//! reference (MODEL.md sections 7-8). Its outputs depend directly on its
+//! inputs: a master reads them after setting the plant state of the same
+//! instant; `fmi2DoStep` then commits the sample (the controller remembers
+//! its rotor commands for the gyroscopic term of (38)).
+
+use super::common::{controller_parameters, mission_legs_parameter, mission_parameters, vehicle_parameters};
+use crate::control::{Controller, ControllerOutput, Measurement, Mission, Reference};
+use crate::fmi::model::{DefaultExperiment, FmuModel, StepError};
+use crate::fmi::model_description::{MetaCell, ModelMeta};
+use crate::fmi::table::{RealAttrs, TableBuilder, VariableTable};
+use crate::frames::attitude_matrix_from_quaternion;
+use crate::params::ControllerParams;
+use nalgebra::{Quaternion, Vector3, Vector4};
+use serde::{Deserialize, Serialize};
+
+/// The controller FMU's data.
+#[derive(Clone, Serialize, Deserialize)]
+pub struct ControllerFmu {
+    params: ControllerParams,
+    mission: Mission,
+    use_external_reference: bool,
+    controller: Controller,
+    start_time_s: f64,
+    time_s: f64,
+    position_m: Vector3<f64>,
+    velocity_m_s: Vector3<f64>,
+    quaternion: Vector4<f64>,
+    body_rate_rad_s: Vector3<f64>,
+    external_reference: Reference,
+    reference: Reference,
+    output: ControllerOutput,
+}
+
+impl ControllerFmu {
+    fn compute(&self) -> Result<(Reference, ControllerOutput), String> {
+        let q = Quaternion::from(self.quaternion);
+        if q.norm() < 1e-6 {
+            return Err(format!(
+                "the attitude input q = {:?} is not a rotation (|q| ~ 0)",
+                self.quaternion.as_slice()
+            ));
+        }
+        let reference = if self.use_external_reference {
+            self.external_reference
+        } else {
+            self.mission.reference(self.time_s - self.start_time_s)
+        };
+        let y = Measurement {
+            position_m: self.position_m,
+            velocity_m_s: self.velocity_m_s,
+            attitude: attitude_matrix_from_quaternion(&q),
+            body_rate_rad_s: self.body_rate_rad_s,
+        };
+        let mut controller = self.controller.clone();
+        Ok((reference, controller.update(&reference, &y)))
+    }
+}
+
+fn vector_input<M: 'static>(
+    b: &mut TableBuilder<M>,
+    name: &str,
+    n: usize,
+    start: &[f64],
+    unit: &'static str,
+    description: &str,
+    get: fn(&M, usize) -> f64,
+    set: fn(&mut M, usize, f64),
+) -> Vec<u32> {
+    b.input(
+        name,
+        &start[..n],
+        RealAttrs::unit(unit),
+        description,
+        get,
+        move |m, i, x| {
+            set(m, i, x);
+            Ok(())
+        },
+    )
+}
+
+impl FmuModel for ControllerFmu {
+    const MODEL_IDENTIFIER: &'static str = "HexaAirshipController";
+    const DESCRIPTION: &'static str = "Flight controller of the hexa-rotor airship (dos Santos & Cunha Jr. 2019): saturated position and attitude laws, allocation, waypoint mission";
+
+    fn build_table() -> VariableTable<Self> {
+        let mut b = TableBuilder::<Self>::default();
+        let mut outputs = b.output(
+            "omega_cmd",
+            6,
+            RealAttrs::unit("rad/s"),
+            "Rotor speed command wbar_i (43)-(44)",
+            |m, i| m.output.rotor_speed_cmd_rad_s[i],
+        );
+        outputs.extend(b.output(
+            "F_cmd",
+            1,
+            RealAttrs::unit("N"),
+            "Force magnitude command |Fbar_G| (32)",
+            |m, _| m.output.force_magnitude_cmd_n,
+        ));
+        outputs.extend(b.output(
+            "T_cmd",
+            3,
+            RealAttrs::unit("N.m"),
+            "Torque command Tbar_c in S_B (37)",
+            |m, i| m.output.torque_cmd_b_n_m[i],
+        ));
+        outputs.extend(b.output(
+            "F_cmd_G",
+            3,
+            RealAttrs::unit("N"),
+            "Force command Fbar_G in S_G (32)",
+            |m, i| m.output.force_cmd_g_n[i],
+        ));
+        outputs.extend(b.output(
+            "phi_cmd",
+            1,
+            RealAttrs::unit("rad").display("deg"),
+            "Roll command phibar (40)-(41)",
+            |m, _| m.output.attitude_cmd.phi,
+        ));
+        outputs.extend(b.output(
+            "theta_cmd",
+            1,
+            RealAttrs::unit("rad").display("deg"),
+            "Pitch command thetabar (40)-(41)",
+            |m, _| m.output.attitude_cmd.theta,
+        ));
+        outputs.extend(b.output(
+            "r_ref",
+            3,
+            RealAttrs::unit("m"),
+            "Position reference rbar in use",
+            |m, i| m.reference.position_m[i],
+        ));
+        outputs.extend(b.output(
+            "psi_ref",
+            1,
+            RealAttrs::unit("rad").display("deg"),
+            "Heading reference psibar in use",
+            |m, _| m.reference.heading_rad,
+        ));
+        let mut inputs = vector_input(
+            &mut b,
+            "r",
+            3,
+            &[0.0; 3],
+            "m",
+            "Measured position of B in S_G",
+            |m, i| m.position_m[i],
+            |m, i, x| m.position_m[i] = x,
+        );
+        inputs.extend(vector_input(
+            &mut b,
+            "v",
+            3,
+            &[0.0; 3],
+            "m/s",
+            "Measured velocity in S_G",
+            |m, i| m.velocity_m_s[i],
+            |m, i, x| m.velocity_m_s[i] = x,
+        ));
+        inputs.extend(vector_input(
+            &mut b,
+            "q",
+            4,
+            &[0.0, 0.0, 0.0, 1.0],
+            "1",
+            "Measured attitude: body-to-ground quaternion (q_x, q_y, q_z, q_w), as the plant's output q",
+            |m, i| m.quaternion[i],
+            |m, i, x| m.quaternion[i] = x,
+        ));
+        inputs.extend(vector_input(
+            &mut b,
+            "Omega",
+            3,
+            &[0.0; 3],
+            "rad/s",
+            "Measured body rate in S_B",
+            |m, i| m.body_rate_rad_s[i],
+            |m, i, x| m.body_rate_rad_s[i] = x,
+        ));
+        inputs.extend(vector_input(
+            &mut b,
+            "r_ext",
+            3,
+            &[0.0; 3],
+            "m",
+            "External position reference (used if use_external_reference)",
+            |m, i| m.external_reference.position_m[i],
+            |m, i, x| m.external_reference.position_m[i] = x,
+        ));
+        inputs.extend(vector_input(
+            &mut b,
+            "psi_ext",
+            1,
+            &[0.0],
+            "rad",
+            "External heading reference (used if use_external_reference)",
+            |m, _| m.external_reference.heading_rad,
+            |m, _, x| m.external_reference.heading_rad = x,
+        ));
+        b.depends(&outputs, &inputs);
+        controller_parameters(&mut b, (|m| &m.params, |m| &mut m.params));
+        vehicle_parameters(&mut b, (|m| &m.params.design_vehicle, |m| &mut m.params.design_vehicle));
+        mission_parameters(&mut b, (|m| &m.mission, |m| &mut m.mission));
+        mission_legs_parameter(&mut b, (|m| &m.mission, |m| &mut m.mission));
+        b.boolean_parameter(
+            "use_external_reference",
+            false,
+            "Follow r_ext, psi_ext instead of the mission",
+            |m| m.use_external_reference,
+            |m, x| m.use_external_reference = x,
+        );
+        b.build()
+    }
+
+    fn meta() -> &'static ModelMeta<Self> {
+        static META: MetaCell<ControllerFmu> = MetaCell::new();
+        META.get_or_build(Self::build_table)
+    }
+
+    fn default_experiment() -> DefaultExperiment {
+        DefaultExperiment {
+            start_time_s: 0.0,
+            stop_time_s: 150.0,
+            step_size_s: 1e-3,
+        }
+    }
+
+    fn new() -> Self {
+        let params = ControllerParams::default();
+        let controller = match Controller::new(params.clone()) {
+            Ok(c) => c,
+            Err(e) => unreachable!("Table 2 is valid: {e}"),
+        };
+        let mission = Mission::default();
+        let reference = mission.reference(0.0);
+        let mut fmu = Self {
+            params,
+            mission,
+            use_external_reference: false,
+            controller,
+            start_time_s: 0.0,
+            time_s: 0.0,
+            position_m: Vector3::zeros(),
+            velocity_m_s: Vector3::zeros(),
+            quaternion: Vector4::new(0.0, 0.0, 0.0, 1.0),
+            body_rate_rad_s: Vector3::zeros(),
+            external_reference: reference,
+            reference,
+            output: ControllerOutput {
+                rotor_speed_cmd_rad_s: Default::default(),
+                force_cmd_g_n: Vector3::zeros(),
+                force_magnitude_cmd_n: 0.0,
+                torque_cmd_b_n_m: Vector3::zeros(),
+                attitude_cmd: crate::frames::Euler123 {
+                    phi: 0.0,
+                    theta: 0.0,
+                    psi: 0.0,
+                },
+            },
+        };
+        if let Ok((r, o)) = fmu.compute() {
+            fmu.reference = r;
+            fmu.output = o;
+        }
+        fmu
+    }
+
+    fn initialize(&mut self, start_time_s: f64) -> Result<(), String> {
+        self.mission.validate().map_err(|e| e.to_string())?;
+        self.controller = Controller::new(self.params.clone()).map_err(|e| e.to_string())?;
+        self.start_time_s = start_time_s;
+        self.time_s = start_time_s;
+        self.refresh_outputs()
+    }
+
+    fn apply_tunables(&mut self) -> Result<(), String> {
+        Ok(())
+    }
+
+    fn refresh_outputs(&mut self) -> Result<(), String> {
+        let (reference, output) = self.compute()?;
+        self.reference = reference;
+        self.output = output;
+        Ok(())
+    }
+
+    fn do_step(&mut self, t_s: f64, dt_s: f64) -> Result<(), StepError> {
+        // The outputs were refreshed from the inputs at t_s: commit that sample.
+        self.controller
+            .set_previous_rotor_cmd_rad_s(self.output.rotor_speed_cmd_rad_s);
+        self.time_s = t_s + dt_s;
+        Ok(())
+    }
+
+    fn documentation_html() -> &'static str {
+        "<p>One controller sample per communication step, evaluated from the inputs of the current instant (direct feedthrough); \
+         the outputs hold over the step (zero-order hold).</p>\
+         <ul><li>Position law (32)-(35): gamma_p = (m g - V g rho_air) e3 + m K1 (rbar - r) - m K2 v, saturated component-wise to [F_min, F_max], with m and rho_air at T_nom, p_nom.</li>\
+         <li>Attitude command (39)-(42): thetabar = asin(n_1), phibar = atan2(-n_2, n_3), n = Fbar_G/|Fbar_G|, heading psibar.</li>\
+         <li>Attitude law (37)-(38): gamma_a = -d F_b [e3 x] D e3 + Omega x J Omega + J_r (Omega x e3) sum (-1)^i wbar_i - J K3 eps - J K4 Omega, eps the 1-2-3 angles of D Dbar^T, saturated to +-T_max.</li>\
+         <li>Allocation (43)-(44): fbar = F^T (F F^T)^-1 [Fbar_c; Tbar_c], wbar_i = sqrt(max(fbar_i, 0)/k_f) clamped to [0, omega_max].</li></ul>\
+         <p>Sample-period limit (MODEL.md section 7): the sampled loop is stable only below about 9 ms; exchange at 5 ms or less.</p>"
+    }
+}

@@ -1,0 +1,155 @@
+//! `HexaAirshipPlant`: the plant alone (MODEL.md sections 2-6).
+
+use super::common::{ambient_parameters, check_state, mission_parameters, plant_outputs, vehicle_parameters};
+use crate::control::Mission;
+use crate::fmi::model::{DefaultExperiment, FmuModel, StepError};
+use crate::fmi::model_description::{MetaCell, ModelMeta};
+use crate::fmi::table::{RealAttrs, TableBuilder, Variability, VariableTable};
+use crate::params::{Ambient, VehicleParams, check_positive};
+use crate::physics::{Plant, PlantInput, PlantState};
+use nalgebra::Vector3;
+use serde::{Deserialize, Serialize};
+
+/// The plant FMU's data: parameters, the built plant, state and inputs.
+#[derive(Clone, Serialize, Deserialize)]
+pub struct PlantFmu {
+    vehicle: VehicleParams,
+    ambient: Ambient,
+    start: Mission,
+    integration_step_s: f64,
+    plant: Plant,
+    state: PlantState,
+    input: PlantInput,
+}
+
+impl PlantFmu {
+    fn hover_start() -> f64 {
+        Plant::new(VehicleParams::default(), Ambient::NOMINAL).map_or(0.0, |p| p.hover_rotor_speed_rad_s())
+    }
+}
+
+impl FmuModel for PlantFmu {
+    const MODEL_IDENTIFIER: &'static str = "HexaAirshipPlant";
+    const DESCRIPTION: &'static str = "Hexa-rotor airship plant (dos Santos & Cunha Jr. 2019): rigid body with rotor dynamics, aerostatics and oblate-spheroid added mass";
+
+    fn build_table() -> VariableTable<Self> {
+        let mut b = TableBuilder::<Self>::default();
+        let outputs = plant_outputs(&mut b, |m| (&m.plant, &m.state));
+        let hover = Self::hover_start();
+        b.input(
+            "omega_cmd",
+            &[hover; 6],
+            RealAttrs::unit("rad/s"),
+            "Rotor speed command wbar_i, clamped by the plant to [0, omega_max] (4); start: nominal hover",
+            |m, i| m.input.rotor_speed_cmd_rad_s[i],
+            |m, i, x| {
+                m.input.rotor_speed_cmd_rad_s[i] = x;
+                Ok(())
+            },
+        );
+        b.input(
+            "F_dist",
+            &[0.0; 3],
+            RealAttrs::unit("N"),
+            "External disturbance force F_d in S_G (13)",
+            |m, i| m.input.disturbance_force_g_n[i],
+            |m, i, x| {
+                m.input.disturbance_force_g_n[i] = x;
+                Ok(())
+            },
+        );
+        b.input(
+            "T_dist",
+            &[0.0; 3],
+            RealAttrs::unit("N.m"),
+            "External disturbance torque T_d in S_B (17)",
+            |m, i| m.input.disturbance_torque_b_n_m[i],
+            |m, i, x| {
+                m.input.disturbance_torque_b_n_m[i] = x;
+                Ok(())
+            },
+        );
+        b.depends(&outputs, &[]);
+        ambient_parameters(&mut b, (|m| &m.ambient, |m| &mut m.ambient));
+        vehicle_parameters(&mut b, (|m| &m.vehicle, |m| &mut m.vehicle));
+        mission_parameters(&mut b, (|m| &m.start, |m| &mut m.start));
+        b.parameter(
+            "h",
+            &[1e-3],
+            Variability::Fixed,
+            RealAttrs::unit("s").display("ms"),
+            "Largest RK4 step inside a communication step",
+            |m, _| m.integration_step_s,
+            |m, _, x| {
+                m.integration_step_s = x;
+                Ok(())
+            },
+        );
+        b.build()
+    }
+
+    fn meta() -> &'static ModelMeta<Self> {
+        static META: MetaCell<PlantFmu> = MetaCell::new();
+        META.get_or_build(Self::build_table)
+    }
+
+    fn default_experiment() -> DefaultExperiment {
+        DefaultExperiment {
+            start_time_s: 0.0,
+            stop_time_s: 10.0,
+            step_size_s: 1e-3,
+        }
+    }
+
+    fn new() -> Self {
+        let vehicle = VehicleParams::default();
+        let plant = match Plant::new(vehicle.clone(), Ambient::NOMINAL) {
+            Ok(p) => p,
+            Err(e) => unreachable!("Table 1 is valid: {e}"),
+        };
+        let hover = plant.hover_rotor_speed_rad_s();
+        Self {
+            vehicle,
+            ambient: Ambient::NOMINAL,
+            start: Mission::hold([0.0; 3], 0.0, 0.0),
+            integration_step_s: 1e-3,
+            state: PlantState::at_rest(Vector3::zeros(), 0.0, hover),
+            plant,
+            input: PlantInput::uniform(hover),
+        }
+    }
+
+    fn initialize(&mut self, _start_time_s: f64) -> Result<(), String> {
+        check_positive("h", self.integration_step_s).map_err(|e| e.to_string())?;
+        self.start.validate().map_err(|e| e.to_string())?;
+        self.plant = Plant::new(self.vehicle.clone(), self.ambient).map_err(|e| e.to_string())?;
+        self.state = PlantState::at_rest(
+            Vector3::from(self.start.start_m),
+            self.start.start_heading_rad,
+            self.plant.hover_rotor_speed_rad_s(),
+        );
+        Ok(())
+    }
+
+    fn apply_tunables(&mut self) -> Result<(), String> {
+        self.plant.set_ambient(self.ambient).map_err(|e| e.to_string())
+    }
+
+    fn do_step(&mut self, _t_s: f64, dt_s: f64) -> Result<(), StepError> {
+        let next = self
+            .plant
+            .advance(&self.state, &self.input, dt_s, self.integration_step_s);
+        check_state(&next).map_err(StepError::Diverged)?;
+        self.state = next;
+        Ok(())
+    }
+
+    fn documentation_html() -> &'static str {
+        "<p>State: position r and velocity v of B in S_G, the body-to-ground quaternion q, the body rate Omega and the six rotor speeds omega. \
+         Each communication step is integrated with classic RK4 in equal substeps of at most h.</p>\
+         <ul><li>Rotors (4): d omega_i/dt = (k_omega clamp(omega_cmd_i, 0, omega_max) - omega_i)/tau_omega; thrust f_i = k_f omega_i^2 (2), torque k_tau omega_i^2 (3), resultant [F_c; T_c] = F f (5)-(6).</li>\
+         <li>Densities (56): rho = p/(R T) for air and helium at T_amb, p_amb; helium mass rho_helium V; lift F_b = V g rho_air (7) at the centre of buoyancy d above B; restoring torque d F_b e3 x (D e3) (9).</li>\
+         <li>Translation (13) in S_G and rotation (17) in S_B, with the rotor gyroscopic term -Omega x h_r and the rotor-acceleration reaction -J_r sum (-1)^i d omega_i/dt e3.</li>\
+         <li>Added mass (20)-(30) of the oblate spheroid (a, b) in Kirchhoff form, solved with the rigid-body mass as one constant 6x6 system.</li></ul>"
+    }
+}

@@ -1,0 +1,87 @@
+"""`HexaAirship.fmu` through fmpy.simulate_fmu: it reproduces the core library,
+shows the MODEL.md section 9 facts, and does not depend on the output interval."""
+
+from __future__ import annotations
+
+from functools import lru_cache
+
+import numpy as np
+from fmpy import simulate_fmu
+
+from airship import CLOSED_LOOP, core_nominal_run, fmu_path
+
+# Core CSV column -> FMU variable.
+COLUMNS = {f"r{i}_m": f"r[{i}]" for i in (1, 2, 3)} | {f"v{i}_m_s": f"v[{i}]" for i in (1, 2, 3)}
+COLUMNS |= {"phi_rad": "phi", "theta_rad": "theta", "psi_rad": "psi", "F_cmd_N": "F_cmd", "F_b_N": "F_b"}
+COLUMNS |= {f"Omega{i}_rad_s": f"Omega[{i}]" for i in (1, 2, 3)} | {f"T_cmd{i}_N_m": f"T_cmd[{i}]" for i in (1, 2, 3)}
+COLUMNS |= {f"omega{i}_rad_s": f"omega[{i}]" for i in range(1, 7)} | {f"omega_cmd{i}_rad_s": f"omega_cmd[{i}]" for i in range(1, 7)}
+COLUMNS |= {f"r_ref{i}_m": f"r_ref[{i}]" for i in (1, 2, 3)}
+
+
+@lru_cache(maxsize=None)
+def fmu_run(output_interval: float = 0.01, **start: float) -> np.ndarray:
+    return simulate_fmu(str(fmu_path(CLOSED_LOOP)), output_interval=output_interval, start_values=dict(start))
+
+
+def test_simulate_fmu_reproduces_the_core_library() -> None:
+    fmu = fmu_run()
+    core = core_nominal_run(0.01)
+    assert np.allclose(fmu["time"], core["time_s"], atol=1e-12, rtol=0)
+    worst = 0.0
+    for column, name in COLUMNS.items():
+        scale = max(1.0, float(np.max(np.abs(core[column]))))
+        diff = float(np.max(np.abs(fmu[name] - core[column]))) / scale
+        worst = max(worst, diff)
+        assert diff < 1e-9, f"{name}: relative difference {diff:e}"
+    print(f"largest relative difference FMU vs core over {len(COLUMNS)} signals: {worst:.2e}")
+
+
+def test_section9_facts_on_the_fmu_output() -> None:
+    r = fmu_run()
+    t = r["time"]
+
+    def at(name: str, time: float) -> float:
+        return float(r[name][np.argmin(np.abs(t - time))])
+
+    # Hover thrust 38.15 N and rotor speed ~704 rad/s at the holds.
+    for time in (29.9, 89.9, 149.9):
+        assert abs(at("F_cmd", time) - 38.15) < 0.02
+        assert abs(at("omega[1]", time) - 704.0) < 1.0
+    # Ramp-end lags: below K2/K1 x 0.5 m/s (2.14 m in z, 2.0 m in x, 2.5 m in y), near 2 m.
+    for time, name, target, steady in ((10.0, "r[3]", 5.0, 2.143), (40.0, "r[1]", 5.0, 2.0), (70.0, "r[2]", 5.0, 2.5)):
+        lag = target - at(name, time)
+        assert 0.9 * steady < lag < steady, (name, lag)
+    # Commands inside their bounds throughout.
+    assert np.all(np.abs(r["T_cmd[3]"]) <= 0.58) and np.all(np.abs(r["T_cmd[1]"]) <= 16.3)
+    assert np.all((r["F_cmd"] > 2.7) & (r["F_cmd"] < np.linalg.norm([5.8, 5.8, 54.6])))
+    for i in range(1, 7):
+        assert np.all((r[f"omega_cmd[{i}]"] >= 0) & (r[f"omega_cmd[{i}]"] <= 906.66))
+    # Mission complete: at P5 = (0, 0, 5) within 5 cm.
+    assert np.hypot(r["r[1]"][-1], r["r[2]"][-1]) < 0.05 and abs(r["r[3]"][-1] - 5.0) < 0.05
+
+
+def test_results_do_not_depend_on_the_output_interval() -> None:
+    fine, coarse = fmu_run(0.01), fmu_run(0.05)
+    common = np.isin(np.round(fine["time"], 9), np.round(coarse["time"], 9))
+    assert common.sum() == len(coarse)
+    for name in ("r[1]", "r[2]", "r[3]", "psi", "omega[1]", "F_cmd"):
+        diff = float(np.max(np.abs(fine[name][common] - coarse[name])))
+        assert diff < 1e-9 * max(1.0, float(np.max(np.abs(coarse[name])))), (name, diff)
+
+
+def test_ambient_start_values_move_the_hold_altitude_as_predicted() -> None:
+    # 40 degC, 0.7739 atm: offset = dF / (m_nom K1_33) = -2.068 m (MODEL.md section 9,
+    # the same formula the core's steady-state test checks); the hold at P1 is
+    # 20 s, so compare with the first-order-settled value at the end of the
+    # mission's last hold instead: a 20 s hold leaves < 1.5 cm of transient.
+    r = fmu_run(0.01, T_amb=313.15, p_amb=0.7739 * 101325.0)
+    rho_air = 0.7739 * 101325.0 / (286.9 * 313.15)
+    rho_he = 0.7739 * 101325.0 / (2077.0 * 313.15)
+    rho_air0, rho_he0 = 101325.0 / (286.9 * 293.15), 101325.0 / (2077.0 * 293.15)
+    m0 = 9.392 + 5.3 * rho_he0
+    d_f = (5.3 * 9.81 * rho_air - (9.392 + 5.3 * rho_he) * 9.81) - (5.3 * 9.81 * rho_air0 - m0 * 9.81)
+    expected = d_f / (m0 * 0.7)
+    assert abs(float(r["F_b"][-1]) - 5.3 * 9.81 * rho_air) < 1e-9
+    offset = float(r["r[3]"][-1]) - 5.0
+    print(f"hold offset at 40 degC, 0.7739 atm: {offset:+.4f} m, predicted {expected:+.4f} m")
+    assert abs(offset - expected) < 0.02
