@@ -79,13 +79,11 @@ fn build_fmus(library: &Path, out: &Path) -> Result<(), String> {
         let mut zip = zip::ZipWriter::new(file);
         let options = SimpleFileOptions::default().compression_method(zip::CompressionMethod::Deflated);
         let fragment = docs.iter().find(|(d, _)| *d == id).map_or("", |(_, f)| f);
+        let documentation = index_html(id, &xml, fragment);
         let entries: [(String, &[u8]); 3] = [
             ("modelDescription.xml".into(), xml.as_bytes()),
             (format!("binaries/linux64/{id}.so"), &binary),
-            (
-                "documentation/index.html".into(),
-                index_html(id, xml, fragment).into_bytes().leak(),
-            ),
+            ("documentation/index.html".into(), documentation.as_bytes()),
         ];
         for (name, data) in entries {
             zip.start_file(name.as_str(), options)

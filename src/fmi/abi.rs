@@ -7,6 +7,7 @@
 use super::instance::{Component, Instance};
 use super::logging::Logger;
 use super::model::FmuModel;
+use super::model_description::ModelMeta;
 use super::models::{ClosedLoopFmu, ControllerFmu, PlantFmu};
 use std::any::Any;
 use std::ffi::{CStr, c_char, c_int, c_uint, c_void};
@@ -133,8 +134,24 @@ pub extern "C" fn fmi2GetVersion() -> *const c_char {
     c"2.0".as_ptr()
 }
 
-fn new_instance<M: FmuModel>(logger: Logger) -> Boxed {
-    Box::new(Instance::<M>::new(logger))
+/// An instance of `M` if `guid` is its GUID (`None` if it could not be built,
+/// with the reason logged); gives the logger back if the GUID is another's.
+fn instance_if<M: FmuModel>(guid: &str, logger: Logger) -> Result<Option<Boxed>, Logger> {
+    let meta = ModelMeta::<M>::new();
+    if meta.guid != guid {
+        return Err(logger);
+    }
+    match Instance::<M>::new(logger, meta) {
+        Ok(instance) => Ok(Some(Box::new(instance))),
+        Err((logger, message)) => {
+            logger.log(
+                Fmi2Status::Error,
+                super::logging::Category::Error,
+                &format!("fmi2Instantiate: {message}"),
+            );
+            Ok(None)
+        }
+    }
 }
 
 /// # Safety
@@ -189,21 +206,22 @@ pub unsafe extern "C" fn fmi2Instantiate(
             // SAFETY: NUL-terminated by the FMI contract.
             unsafe { CStr::from_ptr(fmu_guid) }.to_string_lossy().into_owned()
         };
-        let instance: Boxed = if guid == PlantFmu::meta().guid {
-            new_instance::<PlantFmu>(logger)
-        } else if guid == ControllerFmu::meta().guid {
-            new_instance::<ControllerFmu>(logger)
-        } else if guid == ClosedLoopFmu::meta().guid {
-            new_instance::<ClosedLoopFmu>(logger)
-        } else {
-            logger.log(
+        let found = instance_if::<PlantFmu>(&guid, logger)
+            .or_else(|logger| instance_if::<ControllerFmu>(&guid, logger))
+            .or_else(|logger| instance_if::<ClosedLoopFmu>(&guid, logger));
+        let instance = match found {
+            Ok(Some(instance)) => instance,
+            Ok(None) => return std::ptr::null_mut(),
+            Err(logger) => {
+                logger.log(
                 Fmi2Status::Error,
                 super::logging::Category::Error,
                 &format!(
                     "fmi2Instantiate: GUID {guid} matches none of this binary's models (wrong modelDescription.xml?)"
                 ),
             );
-            return std::ptr::null_mut();
+                return std::ptr::null_mut();
+            }
         };
         Box::into_raw(Box::new(instance)) as Fmi2Component
     });

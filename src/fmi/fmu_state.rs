@@ -80,6 +80,7 @@ pub fn decode<T: DeserializeOwned>(guid: &str, bytes: &[u8]) -> Result<T, String
 }
 
 #[cfg(test)]
+#[allow(clippy::unwrap_used)] // tests may panic; the C ABI code above may not
 mod tests {
     use super::*;
 

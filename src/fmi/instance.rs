@@ -6,9 +6,11 @@ use super::abi::Fmi2Status;
 use super::fmu_state;
 use super::logging::{Category, Logger};
 use super::model::{FmuModel, StepError};
+use super::model_description::ModelMeta;
 use super::table::Kind;
 use std::any::Any;
 use std::ffi::CString;
+use std::sync::Arc;
 
 /// States of the FMI 2.0 co-simulation state machine (section 4.2.4).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
@@ -66,6 +68,7 @@ pub struct Snapshot<M> {
 
 /// A running instance of model `M`.
 pub struct Instance<M: FmuModel> {
+    meta: Arc<ModelMeta<M>>,
     logger: Logger,
     phase: Phase,
     model: M,
@@ -78,7 +81,7 @@ pub struct Instance<M: FmuModel> {
 /// What the C layer needs of an instance, whatever its model.
 pub trait Component: Send {
     /// The model's GUID.
-    fn guid(&self) -> &'static str;
+    fn guid(&self) -> &str;
     /// Logs an error in the error category and enters the error phase.
     fn fail(&mut self, message: &str) -> Fmi2Status;
     /// `fmi2SetDebugLogging`.
@@ -130,16 +133,21 @@ pub trait Component: Send {
 
 impl<M: FmuModel> Instance<M> {
     /// A new instance at the model's start values.
-    pub fn new(logger: Logger) -> Self {
-        Self {
+    pub fn new(logger: Logger, meta: ModelMeta<M>) -> Result<Self, (Logger, String)> {
+        let model = match M::new() {
+            Ok(m) => m,
+            Err(message) => return Err((logger, message)),
+        };
+        Ok(Self {
+            meta: Arc::new(meta),
             logger,
             phase: Instantiated,
-            model: M::new(),
+            model,
             time_s: 0.0,
             start_time_s: 0.0,
             stop_time_s: None,
             strings: Vec::new(),
-        }
+        })
     }
 
     /// The model (for tests).
@@ -159,8 +167,13 @@ impl<M: FmuModel> Instance<M> {
         }
     }
 
-    fn lookup(&mut self, vr: u32, function: &str) -> Result<&'static super::table::Variable<M>, Fmi2Status> {
-        match M::table().get(vr) {
+    fn lookup<'a>(
+        &mut self,
+        meta: &'a ModelMeta<M>,
+        vr: u32,
+        function: &str,
+    ) -> Result<&'a super::table::Variable<M>, Fmi2Status> {
+        match meta.table.get(vr) {
             Some(v) => Ok(v),
             None => Err(self.fail(&format!("{function}: unknown value reference {vr}"))),
         }
@@ -188,11 +201,16 @@ impl<M: FmuModel> Instance<M> {
         }
     }
 
-    /// Runs `apply` (a batch of writes) so that a rejected value leaves the
-    /// instance as it was, then re-validates parameters.
-    fn set_batch(&mut self, function: &str, apply: impl FnOnce(&mut Self) -> Result<bool, Fmi2Status>) -> Fmi2Status {
+    /// Runs `apply` (a batch of writes, which returns whether it touched a
+    /// parameter and what it assigned) so that a rejected value leaves the
+    /// instance as it was, then re-validates the parameters.
+    fn set_batch(
+        &mut self,
+        function: &str,
+        apply: impl FnOnce(&mut Self) -> Result<(bool, Vec<String>), Fmi2Status>,
+    ) -> Fmi2Status {
         let before = self.model.clone();
-        let touched_parameter = match apply(self) {
+        let (touched_parameter, assigned) = match apply(self) {
             Ok(p) => p,
             Err(status) => {
                 self.model = before;
@@ -206,17 +224,17 @@ impl<M: FmuModel> Instance<M> {
             };
             if let Err(message) = result {
                 self.model = before;
-                return self.fail(&format!("{function}: {message}"));
+                return self.fail(&format!("{function}: {} rejected: {message}", assigned.join(", ")));
             }
         }
         Fmi2Status::Ok
     }
 
     fn refresh(&mut self, function: &str) -> Result<(), Fmi2Status> {
-        if matches!(self.phase, Initialization | StepComplete) {
-            if let Err(message) = self.model.refresh_outputs() {
-                return Err(self.fail(&format!("{function}: {message}")));
-            }
+        if matches!(self.phase, Initialization | StepComplete)
+            && let Err(message) = self.model.refresh_outputs()
+        {
+            return Err(self.fail(&format!("{function}: {message}")));
         }
         Ok(())
     }
@@ -237,8 +255,8 @@ fn check_len(vrs: &[u32], n: usize) -> bool {
 }
 
 impl<M: FmuModel> Component for Instance<M> {
-    fn guid(&self) -> &'static str {
-        super::model_description::guid::<M>()
+    fn guid(&self) -> &str {
+        &self.meta.guid
     }
 
     fn fail(&mut self, message: &str) -> Fmi2Status {
@@ -301,7 +319,10 @@ impl<M: FmuModel> Component for Instance<M> {
     }
 
     fn reset(&mut self) -> Fmi2Status {
-        self.model = M::new();
+        self.model = match M::new() {
+            Ok(m) => m,
+            Err(message) => return self.fail(&format!("fmi2Reset: {message}")),
+        };
         self.phase = Instantiated;
         self.time_s = 0.0;
         self.start_time_s = 0.0;
@@ -310,6 +331,7 @@ impl<M: FmuModel> Component for Instance<M> {
     }
 
     fn get_real(&mut self, vrs: &[u32], values: &mut [f64]) -> Fmi2Status {
+        let meta = Arc::clone(&self.meta);
         if let Err(s) = self
             .require(CAN_GET, "fmi2GetReal")
             .and_then(|_| self.refresh("fmi2GetReal"))
@@ -317,7 +339,7 @@ impl<M: FmuModel> Component for Instance<M> {
             return s;
         }
         for (vr, out) in vrs.iter().zip(values.iter_mut()) {
-            match self.lookup(*vr, "fmi2GetReal") {
+            match self.lookup(&meta, *vr, "fmi2GetReal") {
                 Ok(v) => match &v.kind {
                     Kind::Real { get, .. } => *out = get(&self.model),
                     _ => return self.fail(&format!("fmi2GetReal: {} (value reference {vr}) is not a Real", v.name)),
@@ -329,13 +351,15 @@ impl<M: FmuModel> Component for Instance<M> {
     }
 
     fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> Fmi2Status {
+        let meta = Arc::clone(&self.meta);
         if !check_len(vrs, values.len()) {
             return self.fail("fmi2SetReal: length mismatch");
         }
         self.set_batch("fmi2SetReal", |inst| {
             let mut parameter = false;
+            let mut assigned = Vec::new();
             for (vr, &x) in vrs.iter().zip(values) {
-                let v = inst.lookup(*vr, "fmi2SetReal")?;
+                let v = inst.lookup(&meta, *vr, "fmi2SetReal")?;
                 parameter |= inst.check_settable(v, "fmi2SetReal")?;
                 let Kind::Real {
                     set: Some(set),
@@ -363,17 +387,19 @@ impl<M: FmuModel> Component for Instance<M> {
                 if let Err(message) = set(&mut inst.model, x) {
                     return Err(inst.fail(&format!("fmi2SetReal: {} = {x} rejected: {message}", v.name)));
                 }
+                assigned.push(format!("{} = {x}", v.name));
             }
-            Ok(parameter)
+            Ok((parameter, assigned))
         })
     }
 
     fn get_boolean(&mut self, vrs: &[u32], values: &mut [bool]) -> Fmi2Status {
+        let meta = Arc::clone(&self.meta);
         if let Err(s) = self.require(CAN_GET, "fmi2GetBoolean") {
             return s;
         }
         for (vr, out) in vrs.iter().zip(values.iter_mut()) {
-            match self.lookup(*vr, "fmi2GetBoolean") {
+            match self.lookup(&meta, *vr, "fmi2GetBoolean") {
                 Ok(v) => match &v.kind {
                     Kind::Boolean { get, .. } => *out = get(&self.model),
                     _ => {
@@ -390,10 +416,12 @@ impl<M: FmuModel> Component for Instance<M> {
     }
 
     fn set_boolean(&mut self, vrs: &[u32], values: &[bool]) -> Fmi2Status {
+        let meta = Arc::clone(&self.meta);
         self.set_batch("fmi2SetBoolean", |inst| {
             let mut parameter = false;
+            let mut assigned = Vec::new();
             for (vr, &x) in vrs.iter().zip(values) {
-                let v = inst.lookup(*vr, "fmi2SetBoolean")?;
+                let v = inst.lookup(&meta, *vr, "fmi2SetBoolean")?;
                 parameter |= inst.check_settable(v, "fmi2SetBoolean")?;
                 let Kind::Boolean { set: Some(set), .. } = &v.kind else {
                     return Err(inst.fail(&format!(
@@ -402,16 +430,18 @@ impl<M: FmuModel> Component for Instance<M> {
                     )));
                 };
                 set(&mut inst.model, x);
+                assigned.push(format!("{} = {x}", v.name));
             }
-            Ok(parameter)
+            Ok((parameter, assigned))
         })
     }
 
     fn get_string(&mut self, vrs: &[u32]) -> Result<Vec<*const std::ffi::c_char>, Fmi2Status> {
+        let meta = Arc::clone(&self.meta);
         self.require(CAN_GET, "fmi2GetString")?;
         let mut strings = Vec::with_capacity(vrs.len());
         for vr in vrs {
-            let v = self.lookup(*vr, "fmi2GetString")?;
+            let v = self.lookup(&meta, *vr, "fmi2GetString")?;
             match &v.kind {
                 Kind::String { get, .. } => {
                     strings.push(CString::new(get(&self.model).replace('\0', "")).unwrap_or_default())
@@ -429,10 +459,12 @@ impl<M: FmuModel> Component for Instance<M> {
     }
 
     fn set_string(&mut self, vrs: &[u32], values: &[String]) -> Fmi2Status {
+        let meta = Arc::clone(&self.meta);
         self.set_batch("fmi2SetString", |inst| {
             let mut parameter = false;
+            let mut assigned = Vec::new();
             for (vr, x) in vrs.iter().zip(values) {
-                let v = inst.lookup(*vr, "fmi2SetString")?;
+                let v = inst.lookup(&meta, *vr, "fmi2SetString")?;
                 parameter |= inst.check_settable(v, "fmi2SetString")?;
                 let Kind::String { set: Some(set), .. } = &v.kind else {
                     return Err(inst.fail(&format!(
@@ -443,15 +475,16 @@ impl<M: FmuModel> Component for Instance<M> {
                 if let Err(message) = set(&mut inst.model, x) {
                     return Err(inst.fail(&format!("fmi2SetString: {} rejected: {message}", v.name)));
                 }
+                assigned.push(format!("{} = {x:?}", v.name));
             }
-            Ok(parameter)
+            Ok((parameter, assigned))
         })
     }
 
     fn no_integer(&mut self, vrs: &[u32], function: &str) -> Fmi2Status {
         match vrs.first() {
             None => Fmi2Status::Ok,
-            Some(vr) => match M::table().get(*vr) {
+            Some(vr) => match self.meta.table.get(*vr) {
                 Some(v) => self.fail(&format!(
                     "{function}: {} (value reference {vr}) is not an Integer",
                     v.name

@@ -24,11 +24,12 @@ pub use model::FmuModel;
 pub use models::{ClosedLoopFmu, ControllerFmu, PlantFmu};
 
 /// The `modelDescription.xml` of every model, keyed by model identifier.
-pub fn model_descriptions() -> Vec<(&'static str, &'static str)> {
+pub fn model_descriptions() -> Vec<(&'static str, String)> {
+    use model_description::ModelMeta;
     vec![
-        (PlantFmu::MODEL_IDENTIFIER, PlantFmu::meta().xml.as_str()),
-        (ControllerFmu::MODEL_IDENTIFIER, ControllerFmu::meta().xml.as_str()),
-        (ClosedLoopFmu::MODEL_IDENTIFIER, ClosedLoopFmu::meta().xml.as_str()),
+        (PlantFmu::MODEL_IDENTIFIER, ModelMeta::<PlantFmu>::new().xml()),
+        (ControllerFmu::MODEL_IDENTIFIER, ModelMeta::<ControllerFmu>::new().xml()),
+        (ClosedLoopFmu::MODEL_IDENTIFIER, ModelMeta::<ClosedLoopFmu>::new().xml()),
     ]
 }
 

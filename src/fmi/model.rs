@@ -1,6 +1,5 @@
 //! What a model provides to the generic FMI instance.
 
-use super::model_description::ModelMeta;
 use super::table::VariableTable;
 use serde::{Serialize, de::DeserializeOwned};
 
@@ -32,19 +31,12 @@ pub trait FmuModel: Clone + Send + Serialize + DeserializeOwned + 'static {
     const MODEL_IDENTIFIER: &'static str;
     /// One-line description.
     const DESCRIPTION: &'static str;
-    /// Builds the variable table (called once per process, by [`FmuModel::meta`]).
+    /// Builds the variable table (once per instance, see [`super::model_description::ModelMeta`]).
     fn build_table() -> VariableTable<Self>;
-    /// The table, GUID and XML, built once: implement as
-    /// `static META: MetaCell<Self> = MetaCell::new(); META.get_or_build(Self::build_table)`.
-    fn meta() -> &'static ModelMeta<Self>;
-    /// The variable table.
-    fn table() -> &'static VariableTable<Self> {
-        &Self::meta().table
-    }
     /// The default experiment.
     fn default_experiment() -> DefaultExperiment;
     /// The model at its start values.
-    fn new() -> Self;
+    fn new() -> Result<Self, String>;
     /// Validates the parameters and rebuilds the runtime and the initial state
     /// for a run starting at `start_time_s` (instantiated and initialization mode).
     fn initialize(&mut self, start_time_s: f64) -> Result<(), String>;

@@ -7,39 +7,87 @@ use super::table::{Causality, Kind, VariableTable};
 use super::units;
 use serde::Serialize;
 use std::collections::BTreeSet;
-use std::sync::OnceLock;
 
 /// Date stamped into `generationDateAndTime`: the date of this version of the
 /// model descriptions (a constant, so that the generated files are reproducible
 /// and the committed copies can be compared byte for byte).
 pub const GENERATION_DATE: &str = "2026-12-12T00:00:00Z";
 
-/// The table, GUID and XML of one model, computed once per process.
+/// The variable table and GUID of one model. Built per instance (and freed
+/// with it): nothing is cached in a `static`, whose heap memory would leak
+/// each time a master unloads the library.
 pub struct ModelMeta<M> {
     /// The variable table.
     pub table: VariableTable<M>,
-    /// The GUID derived from the rest of the model description.
+    /// The GUID derived from the table and the model's identity.
     pub guid: String,
-    /// The complete `modelDescription.xml`.
-    pub xml: String,
 }
 
 impl<M: FmuModel> ModelMeta<M> {
-    /// Builds the metadata from a table.
-    pub fn new(table: VariableTable<M>) -> Self {
-        let unstamped = render::<M>(&table, "");
-        let guid = guid_from(&unstamped);
-        let xml = render::<M>(&table, &guid);
-        Self { table, guid, xml }
+    /// Builds the table and derives the GUID (some tens of microseconds).
+    pub fn new() -> Self {
+        let table = M::build_table();
+        let guid = guid_from(&canonical_text::<M>(&table));
+        Self { table, guid }
+    }
+
+    /// The complete `modelDescription.xml`.
+    pub fn xml(&self) -> String {
+        render::<M>(&self.table, &self.guid)
     }
 }
 
-/// The GUID of `M`.
-pub fn guid<M: FmuModel>() -> &'static str {
-    &M::meta().guid
+impl<M: FmuModel> Default for ModelMeta<M> {
+    fn default() -> Self {
+        Self::new()
+    }
 }
 
-/// A stable UUID-shaped GUID: two FNV-1a 64 hashes of the description.
+/// Everything the model description states, as one line per item: the input
+/// of the GUID, so that any change of a variable, unit or capability changes it.
+fn canonical_text<M: FmuModel>(table: &VariableTable<M>) -> String {
+    let e = M::default_experiment();
+    let mut text = format!(
+        "{} {} {} {} {} {}\n",
+        M::MODEL_IDENTIFIER,
+        M::DESCRIPTION,
+        env!("CARGO_PKG_VERSION"),
+        e.start_time_s,
+        e.stop_time_s,
+        e.step_size_s
+    );
+    for (name, description) in LOG_CATEGORIES {
+        text.push_str(&format!("log {name} {description}\n"));
+    }
+    for v in table.variables() {
+        let kind = match &v.kind {
+            Kind::Real {
+                unit,
+                display_unit,
+                start,
+                min,
+                max,
+                ..
+            } => format!("Real {unit} {display_unit:?} {start:?} {min:?} {max:?}"),
+            Kind::Boolean { start, .. } => format!("Boolean {start:?}"),
+            Kind::String { start, .. } => format!("String {start:?}"),
+        };
+        text.push_str(&format!(
+            "{} {} {} {} {:?} {:?} {} {}\n",
+            v.value_reference,
+            v.name,
+            v.causality.as_str(),
+            v.variability.as_str(),
+            v.initial.map(|i| i.as_str()),
+            v.depends_on,
+            kind,
+            v.description
+        ));
+    }
+    text
+}
+
+/// A stable UUID-shaped GUID: two FNV-1a 64 hashes of the canonical text.
 fn guid_from(text: &str) -> String {
     let a = super::fmu_state::fnv1a64(text.as_bytes());
     let b = super::fmu_state::fnv1a64(format!("hexa-airship:{text}").as_bytes());
@@ -52,26 +100,6 @@ fn guid_from(text: &str) -> String {
         &hex[16..20],
         &hex[20..32]
     )
-}
-
-/// Lazily built metadata holder for a model's `static`.
-pub struct MetaCell<M>(OnceLock<ModelMeta<M>>);
-
-impl<M: FmuModel> MetaCell<M> {
-    /// An empty cell.
-    pub const fn new() -> Self {
-        Self(OnceLock::new())
-    }
-    /// The metadata, built by `build` on first use.
-    pub fn get_or_build(&'static self, build: fn() -> VariableTable<M>) -> &'static ModelMeta<M> {
-        self.0.get_or_init(|| ModelMeta::new(build()))
-    }
-}
-
-impl<M: FmuModel> Default for MetaCell<M> {
-    fn default() -> Self {
-        Self::new()
-    }
 }
 
 #[derive(Serialize)]

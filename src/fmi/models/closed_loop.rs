@@ -6,7 +6,6 @@ use super::common::{
     vehicle_parameters,
 };
 use crate::fmi::model::{DefaultExperiment, FmuModel, StepError};
-use crate::fmi::model_description::{MetaCell, ModelMeta};
 use crate::fmi::table::{RealAttrs, TableBuilder, Variability, VariableTable};
 use crate::params::Ambient;
 use crate::sim::{ClosedLoop, ClosedLoopConfig, SimError};
@@ -118,11 +117,6 @@ impl FmuModel for ClosedLoopFmu {
         b.build()
     }
 
-    fn meta() -> &'static ModelMeta<Self> {
-        static META: MetaCell<ClosedLoopFmu> = MetaCell::new();
-        META.get_or_build(Self::build_table)
-    }
-
     fn default_experiment() -> DefaultExperiment {
         DefaultExperiment {
             start_time_s: 0.0,
@@ -131,19 +125,16 @@ impl FmuModel for ClosedLoopFmu {
         }
     }
 
-    fn new() -> Self {
+    fn new() -> Result<Self, String> {
         let config = ClosedLoopConfig::default();
-        let running = match ClosedLoop::new(&config, Ambient::NOMINAL) {
-            Ok(r) => r,
-            Err(e) => unreachable!("the paper's set-up is valid: {e}"),
-        };
-        Self {
+        let running = ClosedLoop::new(&config, Ambient::NOMINAL).map_err(|e| e.to_string())?;
+        Ok(Self {
             config,
             ambient: Ambient::NOMINAL,
             disturbance_force_g_n: Vector3::zeros(),
             disturbance_torque_b_n_m: Vector3::zeros(),
             running,
-        }
+        })
     }
 
     fn initialize(&mut self, start_time_s: f64) -> Result<(), String> {

@@ -137,18 +137,21 @@ pub fn vehicle_parameters<M: 'static>(b: &mut TableBuilder<M>, f: Field<M, Vehic
     );
 }
 
+/// A 3-vector of Table 2: name, start, unit, description, accessors.
+type GainBlock = (
+    &'static str,
+    [f64; 3],
+    &'static str,
+    &'static str,
+    fn(&ControllerParams) -> &[f64; 3],
+    fn(&mut ControllerParams) -> &mut [f64; 3],
+);
+
 /// Table 2 (gains, bounds) and the controller's nominal T, p as fixed parameters.
 pub fn controller_parameters<M: 'static>(b: &mut TableBuilder<M>, f: Field<M, ControllerParams>) {
     let d = ControllerParams::default();
     let (get, get_mut) = f;
-    let blocks: [(
-        &str,
-        [f64; 3],
-        &'static str,
-        &str,
-        fn(&ControllerParams) -> &[f64; 3],
-        fn(&mut ControllerParams) -> &mut [f64; 3],
-    ); 7] = [
+    let blocks: [GainBlock; 7] = [
         (
             "K1",
             d.k1,

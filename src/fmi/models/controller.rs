@@ -7,7 +7,6 @@
 use super::common::{controller_parameters, mission_legs_parameter, mission_parameters, vehicle_parameters};
 use crate::control::{Controller, ControllerOutput, Measurement, Mission, Reference};
 use crate::fmi::model::{DefaultExperiment, FmuModel, StepError};
-use crate::fmi::model_description::{MetaCell, ModelMeta};
 use crate::fmi::table::{RealAttrs, TableBuilder, VariableTable};
 use crate::frames::attitude_matrix_from_quaternion;
 use crate::params::ControllerParams;
@@ -60,24 +59,16 @@ impl ControllerFmu {
 fn vector_input<M: 'static>(
     b: &mut TableBuilder<M>,
     name: &str,
-    n: usize,
     start: &[f64],
     unit: &'static str,
     description: &str,
     get: fn(&M, usize) -> f64,
     set: fn(&mut M, usize, f64),
 ) -> Vec<u32> {
-    b.input(
-        name,
-        &start[..n],
-        RealAttrs::unit(unit),
-        description,
-        get,
-        move |m, i, x| {
-            set(m, i, x);
-            Ok(())
-        },
-    )
+    b.input(name, start, RealAttrs::unit(unit), description, get, move |m, i, x| {
+        set(m, i, x);
+        Ok(())
+    })
 }
 
 impl FmuModel for ControllerFmu {
@@ -145,7 +136,6 @@ impl FmuModel for ControllerFmu {
         let mut inputs = vector_input(
             &mut b,
             "r",
-            3,
             &[0.0; 3],
             "m",
             "Measured position of B in S_G",
@@ -155,7 +145,6 @@ impl FmuModel for ControllerFmu {
         inputs.extend(vector_input(
             &mut b,
             "v",
-            3,
             &[0.0; 3],
             "m/s",
             "Measured velocity in S_G",
@@ -165,7 +154,6 @@ impl FmuModel for ControllerFmu {
         inputs.extend(vector_input(
             &mut b,
             "q",
-            4,
             &[0.0, 0.0, 0.0, 1.0],
             "1",
             "Measured attitude: body-to-ground quaternion (q_x, q_y, q_z, q_w), as the plant's output q",
@@ -175,7 +163,6 @@ impl FmuModel for ControllerFmu {
         inputs.extend(vector_input(
             &mut b,
             "Omega",
-            3,
             &[0.0; 3],
             "rad/s",
             "Measured body rate in S_B",
@@ -185,7 +172,6 @@ impl FmuModel for ControllerFmu {
         inputs.extend(vector_input(
             &mut b,
             "r_ext",
-            3,
             &[0.0; 3],
             "m",
             "External position reference (used if use_external_reference)",
@@ -195,7 +181,6 @@ impl FmuModel for ControllerFmu {
         inputs.extend(vector_input(
             &mut b,
             "psi_ext",
-            1,
             &[0.0],
             "rad",
             "External heading reference (used if use_external_reference)",
@@ -217,11 +202,6 @@ impl FmuModel for ControllerFmu {
         b.build()
     }
 
-    fn meta() -> &'static ModelMeta<Self> {
-        static META: MetaCell<ControllerFmu> = MetaCell::new();
-        META.get_or_build(Self::build_table)
-    }
-
     fn default_experiment() -> DefaultExperiment {
         DefaultExperiment {
             start_time_s: 0.0,
@@ -230,12 +210,9 @@ impl FmuModel for ControllerFmu {
         }
     }
 
-    fn new() -> Self {
+    fn new() -> Result<Self, String> {
         let params = ControllerParams::default();
-        let controller = match Controller::new(params.clone()) {
-            Ok(c) => c,
-            Err(e) => unreachable!("Table 2 is valid: {e}"),
-        };
+        let controller = Controller::new(params.clone()).map_err(|e| e.to_string())?;
         let mission = Mission::default();
         let reference = mission.reference(0.0);
         let mut fmu = Self {
@@ -267,7 +244,7 @@ impl FmuModel for ControllerFmu {
             fmu.reference = r;
             fmu.output = o;
         }
-        fmu
+        Ok(fmu)
     }
 
     fn initialize(&mut self, start_time_s: f64) -> Result<(), String> {

@@ -3,7 +3,6 @@
 use super::common::{ambient_parameters, check_state, mission_parameters, plant_outputs, vehicle_parameters};
 use crate::control::Mission;
 use crate::fmi::model::{DefaultExperiment, FmuModel, StepError};
-use crate::fmi::model_description::{MetaCell, ModelMeta};
 use crate::fmi::table::{RealAttrs, TableBuilder, Variability, VariableTable};
 use crate::params::{Ambient, VehicleParams, check_positive};
 use crate::physics::{Plant, PlantInput, PlantState};
@@ -88,11 +87,6 @@ impl FmuModel for PlantFmu {
         b.build()
     }
 
-    fn meta() -> &'static ModelMeta<Self> {
-        static META: MetaCell<PlantFmu> = MetaCell::new();
-        META.get_or_build(Self::build_table)
-    }
-
     fn default_experiment() -> DefaultExperiment {
         DefaultExperiment {
             start_time_s: 0.0,
@@ -101,14 +95,11 @@ impl FmuModel for PlantFmu {
         }
     }
 
-    fn new() -> Self {
+    fn new() -> Result<Self, String> {
         let vehicle = VehicleParams::default();
-        let plant = match Plant::new(vehicle.clone(), Ambient::NOMINAL) {
-            Ok(p) => p,
-            Err(e) => unreachable!("Table 1 is valid: {e}"),
-        };
+        let plant = Plant::new(vehicle.clone(), Ambient::NOMINAL).map_err(|e| e.to_string())?;
         let hover = plant.hover_rotor_speed_rad_s();
-        Self {
+        Ok(Self {
             vehicle,
             ambient: Ambient::NOMINAL,
             start: Mission::hold([0.0; 3], 0.0, 0.0),
@@ -116,7 +107,7 @@ impl FmuModel for PlantFmu {
             state: PlantState::at_rest(Vector3::zeros(), 0.0, hover),
             plant,
             input: PlantInput::uniform(hover),
-        }
+        })
     }
 
     fn initialize(&mut self, _start_time_s: f64) -> Result<(), String> {
