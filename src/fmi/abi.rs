@@ -763,3 +763,59 @@ pub unsafe extern "C" fn fmi2GetStringStatus(c: Fmi2Component, _kind: c_int, val
         }
     })
 }
+
+#[cfg(test)]
+#[allow(clippy::panic, clippy::unwrap_used)] // the point of the test is a panic
+mod tests {
+    use super::*;
+
+    fn instantiate(guid: &str) -> Fmi2Component {
+        let functions = Fmi2CallbackFunctions {
+            logger: None,
+            allocate_memory: None,
+            free_memory: None,
+            step_finished: None,
+            component_environment: std::ptr::null_mut(),
+        };
+        let name = std::ffi::CString::new("test").unwrap();
+        let guid = std::ffi::CString::new(guid).unwrap();
+        // SAFETY: valid strings and callbacks for the duration of the call.
+        unsafe {
+            fmi2Instantiate(
+                name.as_ptr(),
+                FMI2_CO_SIMULATION,
+                guid.as_ptr(),
+                std::ptr::null(),
+                &functions,
+                0,
+                0,
+            )
+        }
+    }
+
+    #[test]
+    fn a_panic_inside_a_call_is_caught_and_leaves_the_instance_in_error() {
+        let c = instantiate(&ModelMeta::<PlantFmu>::new().guid);
+        assert!(!c.is_null());
+        let status = with_instance(c, |_| panic!("provoked"));
+        assert_eq!(status, Fmi2Status::Error);
+        // The instance is in the error state: a step is refused, reset recovers.
+        // SAFETY: `c` is a live instance.
+        unsafe {
+            assert_eq!(fmi2EnterInitializationMode(c), Fmi2Status::Error);
+            assert_eq!(fmi2Reset(c), Fmi2Status::Ok);
+            assert_eq!(fmi2EnterInitializationMode(c), Fmi2Status::Ok);
+            fmi2FreeInstance(c);
+        }
+    }
+
+    #[test]
+    fn null_component_and_unknown_guid_are_refused() {
+        assert!(instantiate("{not-a-guid}").is_null());
+        // SAFETY: null is explicitly allowed and must be refused.
+        unsafe {
+            assert_eq!(fmi2DoStep(std::ptr::null_mut(), 0.0, 0.01, 0), Fmi2Status::Error);
+            fmi2FreeInstance(std::ptr::null_mut());
+        }
+    }
+}

@@ -73,13 +73,14 @@ fn canonical_text<M: FmuModel>(table: &VariableTable<M>) -> String {
             Kind::String { start, .. } => format!("String {start:?}"),
         };
         text.push_str(&format!(
-            "{} {} {} {} {:?} {:?} {} {}\n",
+            "{} {} {} {} {:?} {:?} {:?} {} {}\n",
             v.value_reference,
             v.name,
             v.causality.as_str(),
             v.variability.as_str(),
             v.initial.map(|i| i.as_str()),
             v.depends_on,
+            v.initial_depends_on,
             kind,
             v.description
         ));
@@ -357,9 +358,13 @@ fn render<M: FmuModel>(table: &VariableTable<M>, guid: &str) -> String {
         .iter()
         .enumerate()
         .filter(|(_, v)| matches!(v.causality, Causality::Output | Causality::CalculatedParameter))
-        .map(|(i, _)| Unknown {
+        .map(|(i, v)| Unknown {
             index: i + 1,
-            dependencies: None,
+            dependencies: v.initial_depends_on.as_ref().map(|deps| {
+                let mut indices: Vec<usize> = deps.iter().map(|&vr| index_of(vr)).collect();
+                indices.sort_unstable();
+                indices.iter().map(|i| i.to_string()).collect::<Vec<_>>().join(" ")
+            }),
         })
         .collect();
     let experiment = M::default_experiment();

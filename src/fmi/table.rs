@@ -144,6 +144,9 @@ pub struct Variable<M> {
     pub kind: Kind<M>,
     /// For outputs: value references of the inputs they depend on directly.
     pub depends_on: Vec<u32>,
+    /// For outputs: the knowns (parameters, inputs) they depend on at
+    /// initialization; `None` means all knowns (FMI 2.0's default).
+    pub initial_depends_on: Option<Vec<u32>>,
 }
 
 impl<M> Variable<M> {
@@ -389,6 +392,7 @@ impl<M: 'static> TableBuilder<M> {
                         set: setter,
                     },
                     depends_on: Vec::new(),
+                    initial_depends_on: None,
                 });
                 vr
             })
@@ -418,6 +422,7 @@ impl<M: 'static> TableBuilder<M> {
                 set: Some(Box::new(set)),
             },
             depends_on: Vec::new(),
+            initial_depends_on: None,
         });
         vr
     }
@@ -445,6 +450,7 @@ impl<M: 'static> TableBuilder<M> {
                 set: Some(Box::new(set)),
             },
             depends_on: Vec::new(),
+            initial_depends_on: None,
         });
         vr
     }
@@ -454,6 +460,28 @@ impl<M: 'static> TableBuilder<M> {
         for &o in outputs {
             if let Some(v) = self.variables.get_mut(o as usize) {
                 v.depends_on.extend_from_slice(inputs);
+            }
+        }
+    }
+
+    /// Value references of `name` (a scalar) or of all of `name[1..n]`.
+    pub fn refs(&self, name: &str) -> Vec<u32> {
+        let prefix = format!("{name}[");
+        self.variables
+            .iter()
+            .filter(|v| v.name == name || v.name.starts_with(&prefix))
+            .map(|v| v.value_reference)
+            .collect()
+    }
+
+    /// Declares which knowns the outputs named `outputs` depend on at
+    /// initialization (names as in [`TableBuilder::refs`]).
+    pub fn initial_depends(&mut self, outputs: &[&str], knowns: &[&str]) {
+        let known_refs: Vec<u32> = knowns.iter().flat_map(|k| self.refs(k)).collect();
+        let output_refs: Vec<u32> = outputs.iter().flat_map(|o| self.refs(o)).collect();
+        for o in output_refs {
+            if let Some(v) = self.variables.get_mut(o as usize) {
+                v.initial_depends_on = Some(known_refs.clone());
             }
         }
     }

@@ -168,6 +168,15 @@ def test_bad_strings_and_log_categories_are_rejected() -> None:
     assert status_of(fmu.slave.setDebugLogging, True, ["logCalls"]) == FMI_OK
     fmu.slave.setupExperiment(startTime=0.0)
     assert any(c == "logCalls" and "fmi2SetupExperiment" in m for _, c, m in fmu.messages)
+    fmu.slave.setDebugLogging(False, ["logCalls"])
+    calls_before = sum(c == "logCalls" for _, c, _ in fmu.messages)
+    fmu.slave.enterInitializationMode()
+    fmu.slave.exitInitializationMode()
+    assert sum(c == "logCalls" for _, c, _ in fmu.messages) == calls_before, "logCalls was switched off"
+    # Errors are reported whatever the debug logging says.
+    fmu.slave.setDebugLogging(False, [])
+    assert status_of(fmu.slave.getReal, [77_777]) == FMI_ERROR
+    assert any("77777" in m for m in fmu.errors())
     fmu.slave.freeInstance()
 
 

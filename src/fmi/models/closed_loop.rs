@@ -114,6 +114,8 @@ impl FmuModel for ClosedLoopFmu {
                 Ok(())
             },
         );
+        // The plant part starts as the plant FMU does; the commands depend on everything.
+        super::plant::declare_initial_dependencies(&mut b);
         b.build()
     }
 

@@ -27,6 +27,23 @@ impl PlantFmu {
     }
 }
 
+/// What each plant output depends on at initialization: the start position
+/// and heading, and, through the densities (56), lift (7) and hover speed,
+/// the ambient and the mass, volume and gas parameters.
+pub fn declare_initial_dependencies<M: 'static>(b: &mut TableBuilder<M>) {
+    b.initial_depends(&["r[1]"], &["r_start[1]"]);
+    b.initial_depends(&["r[2]"], &["r_start[2]"]);
+    b.initial_depends(&["r[3]"], &["r_start[3]"]);
+    // The start is level: roll and pitch (and the quaternion's x, y) are zero.
+    b.initial_depends(&["v", "phi", "theta", "Omega", "q[1]", "q[2]"], &[]);
+    b.initial_depends(&["psi", "q[3]", "q[4]"], &["psi_start"]);
+    b.initial_depends(&["rho_air"], &["T_amb", "p_amb", "R_air"]);
+    b.initial_depends(&["rho_helium"], &["T_amb", "p_amb", "R_helium"]);
+    b.initial_depends(&["F_b"], &["T_amb", "p_amb", "R_air", "V", "g"]);
+    let hover = ["T_amb", "p_amb", "R_air", "R_helium", "V", "g", "m_t", "k_f"];
+    b.initial_depends(&["omega", "omega_hover"], &hover);
+}
+
 impl FmuModel for PlantFmu {
     const MODEL_IDENTIFIER: &'static str = "HexaAirshipPlant";
     const DESCRIPTION: &'static str = "Hexa-rotor airship plant (dos Santos & Cunha Jr. 2019): rigid body with rotor dynamics, aerostatics and oblate-spheroid added mass";
@@ -84,6 +101,7 @@ impl FmuModel for PlantFmu {
                 Ok(())
             },
         );
+        declare_initial_dependencies(&mut b);
         b.build()
     }
 
