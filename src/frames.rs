@@ -19,7 +19,7 @@ pub fn skew(a: &Vector3<f64>) -> Matrix3<f64> {
 }
 
 /// 1-2-3 Euler angles (phi, theta, psi) in rad.
-#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
+#[derive(Debug, Clone, Copy, Default, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Euler123 {
     /// Roll `phi`, rad.
     pub phi: f64,

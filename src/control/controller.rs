@@ -26,8 +26,8 @@ pub struct Measurement {
     pub body_rate_rad_s: Vector3<f64>,
 }
 
-/// The controller's outputs, held over a sample period.
-#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
+/// The controller's outputs, held over a sample period (`Default`: all zero).
+#[derive(Debug, Clone, Copy, Default, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct ControllerOutput {
     /// Rotor speed commands `wbar_1..6`, rad/s (44).
     pub rotor_speed_cmd_rad_s: Vector6<f64>,

@@ -126,9 +126,6 @@ pub trait Component: Send {
     fn deserialize_state(&mut self, bytes: &[u8]) -> Result<Box<dyn Any + Send>, Fmi2Status>;
     /// Logs a call in the `logCalls` category.
     fn log_call(&self, message: &dyn Fn() -> String);
-    /// Logs an error without changing the phase (for calls that return
-    /// fmi2Error but must leave the state as it is, like a null pointer).
-    fn log_error(&self, message: &str);
 }
 
 impl<M: FmuModel> Instance<M> {
@@ -148,11 +145,6 @@ impl<M: FmuModel> Instance<M> {
             stop_time_s: None,
             strings: Vec::new(),
         })
-    }
-
-    /// The model (for tests).
-    pub fn model(&self) -> &M {
-        &self.model
     }
 
     fn require(&mut self, allowed: &[Phase], function: &str) -> Result<(), Fmi2Status> {
@@ -591,9 +583,5 @@ impl<M: FmuModel> Component for Instance<M> {
         if self.logger.is_on(Category::Calls) {
             self.logger.log(Fmi2Status::Ok, Category::Calls, &message());
         }
-    }
-
-    fn log_error(&self, message: &str) {
-        self.logger.log(Fmi2Status::Error, Category::Error, message);
     }
 }

@@ -134,17 +134,7 @@ impl ClosedLoop {
             start_time_s,
             time_s: start_time_s,
             samples_taken: 0,
-            held: ControllerOutput {
-                rotor_speed_cmd_rad_s: Default::default(),
-                force_cmd_g_n: Vector3::zeros(),
-                force_magnitude_cmd_n: 0.0,
-                torque_cmd_b_n_m: Vector3::zeros(),
-                attitude_cmd: crate::frames::Euler123 {
-                    phi: 0.0,
-                    theta: 0.0,
-                    psi: 0.0,
-                },
-            },
+            held: ControllerOutput::default(),
             reference,
             disturbance_force_g_n: Vector3::zeros(),
             disturbance_torque_b_n_m: Vector3::zeros(),

@@ -85,3 +85,22 @@ def test_ambient_start_values_move_the_hold_altitude_as_predicted() -> None:
     offset = float(r["r[3]"][-1]) - 5.0
     print(f"hold offset at 40 degC, 0.7739 atm: {offset:+.4f} m, predicted {expected:+.4f} m")
     assert abs(offset - expected) < 0.02
+
+
+def test_disturbance_inputs_shift_the_hold_by_f_over_m_k1() -> None:
+    # A constant force F_dist in S_G balances the position law at an offset
+    # F / (m K1) (m = m_t + rho_helium V, K1 = diag(0.5, 0.2, 0.7)).
+    from airship import Fmu
+
+    fmu = Fmu(CLOSED_LOOP).instantiate()
+    fmu.slave.setupExperiment(startTime=0.0)
+    fmu.slave.setString([fmu.vr["mission"]], ['[{"target_m":[0,0,0],"speed_m_s":1,"hold_s":100,"heading_rad":0}]'])
+    fmu.slave.enterInitializationMode()
+    fmu.slave.exitInitializationMode()
+    fmu.set({"F_dist[1]": 0.5, "F_dist[2]": -0.3})
+    while fmu.time < 80.0 - 1e-9:
+        fmu.step(0.1)
+    m = 9.392 + 5.3 * 101325.0 / (2077.0 * 293.15)
+    x, y = fmu.get(["r[1]", "r[2]"])
+    assert abs(x - 0.5 / (m * 0.5)) < 1e-3 and abs(y + 0.3 / (m * 0.2)) < 1e-3, (x, y)
+    fmu.free()

@@ -6,6 +6,7 @@ from __future__ import annotations
 import subprocess
 import sys
 import zipfile
+from pathlib import Path
 
 import pytest
 from fmpy import read_model_description
@@ -79,3 +80,15 @@ def test_guids_differ_and_are_stable() -> None:
     for m in MODELS:
         committed = (fmu_path(m).parents[2] / "modelDescription" / f"{m}.xml").read_text()
         assert guids[m] in committed
+
+
+@pytest.mark.parametrize("model", MODELS)
+def test_fmu_manipulation_toolbox_check_passes(model: str) -> None:
+    # A second, independent checker: XSD conformity and FMI 2.0 semantic rules.
+    fmutool = Path(sys.executable).with_name("fmutool")
+    out = subprocess.run([str(fmutool), "-input", str(fmu_path(model)), "-check"], capture_output=True, text=True, timeout=120)
+    text = out.stdout + out.stderr
+    assert out.returncode == 0, text
+    assert "seems to be compliant with FMI-2.0" in text, text
+    assert "No semantic error against the FMI-2 standard" in text, text
+    assert "ERROR" not in text.replace("No semantic error", ""), text

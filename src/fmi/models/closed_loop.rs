@@ -2,14 +2,14 @@
 //! samples at its own period `Ts`, independent of the communication step.
 
 use super::common::{
-    ambient_parameters, check_state, controller_parameters, mission_legs_parameter, mission_parameters, plant_outputs,
-    vehicle_parameters,
+    ambient_parameters, check_state, controller_parameters, disturbance_inputs, mission_legs_parameter,
+    mission_parameters, plant_outputs, vehicle_parameters,
 };
 use crate::fmi::model::{DefaultExperiment, FmuModel, StepError};
 use crate::fmi::table::{RealAttrs, TableBuilder, Variability, VariableTable};
 use crate::params::Ambient;
+use crate::physics::PlantInput;
 use crate::sim::{ClosedLoop, ClosedLoopConfig, SimError};
-use nalgebra::Vector3;
 use serde::{Deserialize, Serialize};
 
 /// The closed-loop FMU's data.
@@ -17,8 +17,8 @@ use serde::{Deserialize, Serialize};
 pub struct ClosedLoopFmu {
     config: ClosedLoopConfig,
     ambient: Ambient,
-    disturbance_force_g_n: Vector3<f64>,
-    disturbance_torque_b_n_m: Vector3<f64>,
+    /// Only the disturbance fields are used (the rotor commands come from the controller).
+    disturbance: PlantInput,
     running: ClosedLoop,
 }
 
@@ -58,32 +58,7 @@ impl FmuModel for ClosedLoopFmu {
             "Position reference rbar of the last controller sample",
             |m, i| m.running.reference().position_m[i],
         ));
-        b.input(
-            "F_dist",
-            &[0.0; 3],
-            RealAttrs::unit("N"),
-            "External disturbance force F_d in S_G (13)",
-            |m, i| m.disturbance_force_g_n[i],
-            |m, i, x| {
-                m.disturbance_force_g_n[i] = x;
-                m.running
-                    .set_disturbance(m.disturbance_force_g_n, m.disturbance_torque_b_n_m);
-                Ok(())
-            },
-        );
-        b.input(
-            "T_dist",
-            &[0.0; 3],
-            RealAttrs::unit("N.m"),
-            "External disturbance torque T_d in S_B (17)",
-            |m, i| m.disturbance_torque_b_n_m[i],
-            |m, i, x| {
-                m.disturbance_torque_b_n_m[i] = x;
-                m.running
-                    .set_disturbance(m.disturbance_force_g_n, m.disturbance_torque_b_n_m);
-                Ok(())
-            },
-        );
+        disturbance_inputs(&mut b, (|m| &m.disturbance, |m| &mut m.disturbance));
         b.depends(&outputs, &[]);
         ambient_parameters(&mut b, (|m| &m.ambient, |m| &mut m.ambient));
         vehicle_parameters(&mut b, (|m| &m.config.vehicle, |m| &mut m.config.vehicle));
@@ -133,8 +108,7 @@ impl FmuModel for ClosedLoopFmu {
         Ok(Self {
             config,
             ambient: Ambient::NOMINAL,
-            disturbance_force_g_n: Vector3::zeros(),
-            disturbance_torque_b_n_m: Vector3::zeros(),
+            disturbance: PlantInput::uniform(0.0),
             running,
         })
     }
@@ -144,8 +118,6 @@ impl FmuModel for ClosedLoopFmu {
         // densities differ (T_nom, p_nom).
         self.config.controller.design_vehicle = self.config.vehicle.clone();
         self.running = ClosedLoop::new_at(&self.config, self.ambient, start_time_s).map_err(|e| e.to_string())?;
-        self.running
-            .set_disturbance(self.disturbance_force_g_n, self.disturbance_torque_b_n_m);
         Ok(())
     }
 
@@ -154,6 +126,10 @@ impl FmuModel for ClosedLoopFmu {
     }
 
     fn do_step(&mut self, t_s: f64, dt_s: f64) -> Result<(), StepError> {
+        self.running.set_disturbance(
+            self.disturbance.disturbance_force_g_n,
+            self.disturbance.disturbance_torque_b_n_m,
+        );
         match self.running.advance_to(t_s + dt_s) {
             Ok(()) => check_state(self.running.state()).map_err(StepError::Diverged),
             Err(SimError::NonFinite { time_s }) => Err(StepError::Diverged(format!(

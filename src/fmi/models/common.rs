@@ -4,7 +4,7 @@
 use crate::control::{Leg, Mission};
 use crate::fmi::table::{RealAttrs, Refs, TableBuilder, Variability};
 use crate::params::{Ambient, ControllerParams, VehicleParams};
-use crate::physics::{Plant, PlantState};
+use crate::physics::{Plant, PlantInput, PlantState};
 
 /// Accessor pair into a model's sub-structure.
 pub type Field<M, T> = (fn(&M) -> &T, fn(&mut M) -> &mut T);
@@ -431,4 +431,31 @@ pub fn check_state(state: &PlantState) -> Result<(), String> {
         ));
     }
     Ok(())
+}
+
+/// The disturbance inputs `F_dist[1..3]` (N, `S_G`) and `T_dist[1..3]` (N m, `S_B`).
+pub fn disturbance_inputs<M: 'static>(b: &mut TableBuilder<M>, f: Field<M, PlantInput>) {
+    let (get, get_mut) = f;
+    b.input(
+        "F_dist",
+        &[0.0; 3],
+        RealAttrs::unit("N"),
+        "External disturbance force F_d in S_G (13)",
+        move |m, i| get(m).disturbance_force_g_n[i],
+        move |m, i, x| {
+            get_mut(m).disturbance_force_g_n[i] = x;
+            Ok(())
+        },
+    );
+    b.input(
+        "T_dist",
+        &[0.0; 3],
+        RealAttrs::unit("N.m"),
+        "External disturbance torque T_d in S_B (17)",
+        move |m, i| get(m).disturbance_torque_b_n_m[i],
+        move |m, i, x| {
+            get_mut(m).disturbance_torque_b_n_m[i] = x;
+            Ok(())
+        },
+    );
 }

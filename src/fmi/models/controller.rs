@@ -228,17 +228,7 @@ impl FmuModel for ControllerFmu {
             body_rate_rad_s: Vector3::zeros(),
             external_reference: reference,
             reference,
-            output: ControllerOutput {
-                rotor_speed_cmd_rad_s: Default::default(),
-                force_cmd_g_n: Vector3::zeros(),
-                force_magnitude_cmd_n: 0.0,
-                torque_cmd_b_n_m: Vector3::zeros(),
-                attitude_cmd: crate::frames::Euler123 {
-                    phi: 0.0,
-                    theta: 0.0,
-                    psi: 0.0,
-                },
-            },
+            output: ControllerOutput::default(),
         };
         if let Ok((r, o)) = fmu.compute() {
             fmu.reference = r;

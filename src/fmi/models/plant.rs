@@ -1,6 +1,8 @@
 //! `HexaAirshipPlant`: the plant alone (MODEL.md sections 2-6).
 
-use super::common::{ambient_parameters, check_state, mission_parameters, plant_outputs, vehicle_parameters};
+use super::common::{
+    ambient_parameters, check_state, disturbance_inputs, mission_parameters, plant_outputs, vehicle_parameters,
+};
 use crate::control::Mission;
 use crate::fmi::model::{DefaultExperiment, FmuModel, StepError};
 use crate::fmi::table::{RealAttrs, TableBuilder, Variability, VariableTable};
@@ -63,28 +65,7 @@ impl FmuModel for PlantFmu {
                 Ok(())
             },
         );
-        b.input(
-            "F_dist",
-            &[0.0; 3],
-            RealAttrs::unit("N"),
-            "External disturbance force F_d in S_G (13)",
-            |m, i| m.input.disturbance_force_g_n[i],
-            |m, i, x| {
-                m.input.disturbance_force_g_n[i] = x;
-                Ok(())
-            },
-        );
-        b.input(
-            "T_dist",
-            &[0.0; 3],
-            RealAttrs::unit("N.m"),
-            "External disturbance torque T_d in S_B (17)",
-            |m, i| m.input.disturbance_torque_b_n_m[i],
-            |m, i, x| {
-                m.input.disturbance_torque_b_n_m[i] = x;
-                Ok(())
-            },
-        );
+        disturbance_inputs(&mut b, (|m| &m.input, |m| &mut m.input));
         b.depends(&outputs, &[]);
         ambient_parameters(&mut b, (|m| &m.ambient, |m| &mut m.ambient));
         vehicle_parameters(&mut b, (|m| &m.vehicle, |m| &mut m.vehicle));
