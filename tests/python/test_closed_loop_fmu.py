@@ -104,3 +104,50 @@ def test_disturbance_inputs_shift_the_hold_by_f_over_m_k1() -> None:
     x, y = fmu.get(["r[1]", "r[2]"])
     assert abs(x - 0.5 / (m * 0.5)) < 1e-3 and abs(y + 0.3 / (m * 0.2)) < 1e-3, (x, y)
     fmu.free()
+
+
+def test_variable_communication_steps_give_the_same_trajectory() -> None:
+    # canHandleVariableCommunicationStepSize: alternating 3 ms and 17 ms steps
+    # land on the same controller grid as 10 ms steps.
+    from airship import Fmu
+
+    regular, irregular = Fmu(CLOSED_LOOP, "regular").start(), Fmu(CLOSED_LOOP, "irregular").start()
+    for _ in range(1000):  # 20 s
+        regular.step(0.01)
+        regular.step(0.01)
+        irregular.step(0.003)
+        irregular.step(0.017)
+    a, b = regular.get(["r[1]", "r[3]", "omega[2]"]), irregular.get(["r[1]", "r[3]", "omega[2]"])
+    assert max(abs(x - y) for x, y in zip(a, b)) < 1e-9, (a, b)
+    regular.free()
+    irregular.free()
+
+
+def test_a_later_start_time_shifts_the_mission() -> None:
+    shifted = simulate_fmu(str(fmu_path(CLOSED_LOOP)), start_time=10.0, stop_time=60.0, output_interval=0.01)
+    nominal = fmu_run()
+    for name in ("r[1]", "r[3]", "F_cmd"):
+        diff = float(np.max(np.abs(shifted[name] - nominal[name][: len(shifted)])))
+        assert diff < 1e-9, (name, diff)
+    assert abs(shifted["time"][0] - 10.0) < 1e-12
+
+
+def test_controller_follows_an_external_reference() -> None:
+    from airship import CONTROLLER, Fmu
+
+    fmu = Fmu(CONTROLLER).instantiate()
+    fmu.slave.setupExperiment(startTime=0.0)
+    fmu.slave.setBoolean([fmu.vr["use_external_reference"]], [True])
+    fmu.set({"r_ext[1]": 1.0, "r_ext[2]": -2.0, "r_ext[3]": 1.0, "psi_ext": 0.1})
+    fmu.slave.enterInitializationMode()
+    fmu.slave.exitInitializationMode()
+    assert fmu.get(["r_ref[1]", "r_ref[2]", "r_ref[3]", "psi_ref"]) == [1.0, -2.0, 1.0, 0.1]
+    # At rest at the origin: (33) pulls towards the reference, +x and -y, more lift.
+    fx, fy, fz = fmu.get(["F_cmd_G[1]", "F_cmd_G[2]", "F_cmd_G[3]"])
+    m = 9.392 + 5.3 * 101325.0 / (2077.0 * 293.15)
+    assert abs(fx - m * 0.5 * 1.0) < 1e-9 and abs(fy - m * 0.2 * -2.0) < 1e-9
+    assert abs(fz - (38.15 + m * 0.7 * 1.0)) < 0.01
+    # 3 m below the reference, (33) asks 59.7 N: saturated at F_max_3 = 54.6 N (32).
+    fmu.set({"r_ext[3]": 3.0})
+    assert fmu.get(["F_cmd_G[3]"]) == [54.6]
+    fmu.free()
