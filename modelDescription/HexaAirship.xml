@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="HexaAirship" guid="{b3f15ca5-cf78-55a0-e7f3-5ef8eb1916bf}" description="Hexa-rotor airship with its flight controller and waypoint mission (dos Santos &amp; Cunha Jr. 2019), closed loop" author="hexa-airship developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="hexa_airship 0.1.0" generationDateAndTime="2026-12-12T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="HexaAirship" guid="{565cef92-b5dd-981f-b8af-d32327566982}" description="Hexa-rotor airship with its flight controller and waypoint mission (dos Santos &amp; Cunha Jr. 2019), closed loop" author="hexa-airship developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="hexa_airship 0.1.0" generationDateAndTime="2026-12-12T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="HexaAirship" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -98,25 +98,25 @@
       <Real unit="m/s"/>
     </ScalarVariable>
     <ScalarVariable name="phi" valueReference="6" description="Roll angle phi, 1-2-3 Euler sequence" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad" displayUnit="deg"/>
+      <Real unit="rad" displayUnit="deg" min="-3.141592653589793" max="3.141592653589793"/>
     </ScalarVariable>
     <ScalarVariable name="theta" valueReference="7" description="Pitch angle theta, 1-2-3 Euler sequence" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad" displayUnit="deg"/>
+      <Real unit="rad" displayUnit="deg" min="-1.5707963267948966" max="1.5707963267948966"/>
     </ScalarVariable>
     <ScalarVariable name="psi" valueReference="8" description="Yaw angle psi, 1-2-3 Euler sequence" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad" displayUnit="deg"/>
+      <Real unit="rad" displayUnit="deg" min="-3.141592653589793" max="3.141592653589793"/>
     </ScalarVariable>
     <ScalarVariable name="q[1]" valueReference="9" description="Attitude as the body-to-ground unit quaternion (q_x, q_y, q_z, q_w); D^{B/G} = R(q)^T, component 1" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+      <Real unit="1" min="-1" max="1"/>
     </ScalarVariable>
     <ScalarVariable name="q[2]" valueReference="10" description="Attitude as the body-to-ground unit quaternion (q_x, q_y, q_z, q_w); D^{B/G} = R(q)^T, component 2" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+      <Real unit="1" min="-1" max="1"/>
     </ScalarVariable>
     <ScalarVariable name="q[3]" valueReference="11" description="Attitude as the body-to-ground unit quaternion (q_x, q_y, q_z, q_w); D^{B/G} = R(q)^T, component 3" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+      <Real unit="1" min="-1" max="1"/>
     </ScalarVariable>
     <ScalarVariable name="q[4]" valueReference="12" description="Attitude as the body-to-ground unit quaternion (q_x, q_y, q_z, q_w); D^{B/G} = R(q)^T, component 4" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+      <Real unit="1" min="-1" max="1"/>
     </ScalarVariable>
     <ScalarVariable name="Omega[1]" valueReference="13" description="Body rate Omega of S_B relative to S_G, in S_B, component 1" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
@@ -128,55 +128,55 @@
       <Real unit="rad/s"/>
     </ScalarVariable>
     <ScalarVariable name="omega[1]" valueReference="16" description="Rotor speed w_i (4), component 1" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s"/>
+      <Real unit="rad/s" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="omega[2]" valueReference="17" description="Rotor speed w_i (4), component 2" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s"/>
+      <Real unit="rad/s" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="omega[3]" valueReference="18" description="Rotor speed w_i (4), component 3" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s"/>
+      <Real unit="rad/s" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="omega[4]" valueReference="19" description="Rotor speed w_i (4), component 4" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s"/>
+      <Real unit="rad/s" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="omega[5]" valueReference="20" description="Rotor speed w_i (4), component 5" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s"/>
+      <Real unit="rad/s" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="omega[6]" valueReference="21" description="Rotor speed w_i (4), component 6" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s"/>
+      <Real unit="rad/s" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="F_b" valueReference="22" description="Aerostatic lift V g rho_air (7)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N"/>
+      <Real unit="N" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="rho_air" valueReference="23" description="Air density p/(R_air T) (56)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="kg/m3"/>
+      <Real unit="kg/m3" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="rho_helium" valueReference="24" description="Helium density p/(R_helium T) (56)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="kg/m3"/>
+      <Real unit="kg/m3" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="omega_hover" valueReference="25" description="Rotor speed that balances m g - F_b at the current ambient" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s"/>
+      <Real unit="rad/s" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="omega_cmd[1]" valueReference="26" description="Rotor speed command wbar_i applied now (43)-(44), component 1" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s"/>
+      <Real unit="rad/s" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="omega_cmd[2]" valueReference="27" description="Rotor speed command wbar_i applied now (43)-(44), component 2" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s"/>
+      <Real unit="rad/s" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="omega_cmd[3]" valueReference="28" description="Rotor speed command wbar_i applied now (43)-(44), component 3" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s"/>
+      <Real unit="rad/s" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="omega_cmd[4]" valueReference="29" description="Rotor speed command wbar_i applied now (43)-(44), component 4" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s"/>
+      <Real unit="rad/s" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="omega_cmd[5]" valueReference="30" description="Rotor speed command wbar_i applied now (43)-(44), component 5" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s"/>
+      <Real unit="rad/s" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="omega_cmd[6]" valueReference="31" description="Rotor speed command wbar_i applied now (43)-(44), component 6" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s"/>
+      <Real unit="rad/s" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="F_cmd" valueReference="32" description="Force magnitude command |Fbar_G| (32)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N"/>
+      <Real unit="N" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="T_cmd[1]" valueReference="33" description="Torque command Tbar_c in S_B (37), component 1" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
@@ -215,109 +215,109 @@
       <Real unit="N.m" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="T_amb" valueReference="45" description="Ambient temperature T of the plant's air and helium (56); tunable, effective from the next step" causality="parameter" variability="tunable">
-      <Real unit="K" displayUnit="degC" start="293.15"/>
+      <Real unit="K" displayUnit="degC" start="293.15" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="p_amb" valueReference="46" description="Ambient pressure p of the plant's air and helium (56); tunable, effective from the next step" causality="parameter" variability="tunable">
-      <Real unit="Pa" displayUnit="atm" start="101325"/>
+      <Real unit="Pa" displayUnit="atm" start="101325" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="k_f" valueReference="47" description="Thrust coefficient k_f, f_i = k_f w_i^2 (2)" causality="parameter" variability="fixed">
-      <Real unit="N.s2/rad2" start="0.000012838"/>
+      <Real unit="N.s2/rad2" start="0.000012838" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="k_tau" valueReference="48" description="Reaction-torque coefficient k_tau, tau_i = k_tau w_i^2 (3)" causality="parameter" variability="fixed">
-      <Real unit="N.m.s2/rad2" start="0.00000030811"/>
+      <Real unit="N.m.s2/rad2" start="0.00000030811" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="omega_max" valueReference="49" description="Largest rotor speed command wbar_max (4)" causality="parameter" variability="fixed">
-      <Real unit="rad/s" start="906.66"/>
+      <Real unit="rad/s" start="906.66" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="k_omega" valueReference="50" description="Rotor speed coefficient k_omega (4)" causality="parameter" variability="fixed">
-      <Real unit="1" start="1"/>
+      <Real unit="1" start="1" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="tau_omega" valueReference="51" description="Rotor time constant tau_omega (4)" causality="parameter" variability="fixed">
-      <Real unit="s" start="0.01"/>
+      <Real unit="s" start="0.01" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="l" valueReference="52" description="Arm length l (6)" causality="parameter" variability="fixed">
-      <Real unit="m" start="1"/>
+      <Real unit="m" start="1" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="V" valueReference="53" description="Balloon volume V, for lift and helium mass (7)" causality="parameter" variability="fixed">
-      <Real unit="m3" start="5.3"/>
+      <Real unit="m3" start="5.3" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="d" valueReference="54" description="Distance of the centre of buoyancy above the centre of mass (9)" causality="parameter" variability="fixed">
-      <Real unit="m" start="0.85"/>
+      <Real unit="m" start="0.85" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="a" valueReference="55" description="Equatorial semi-axis a of the oblate spheroid (23)-(28)" causality="parameter" variability="fixed">
-      <Real unit="m" start="1.25"/>
+      <Real unit="m" start="1.25" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="b" valueReference="56" description="Polar semi-axis b of the oblate spheroid, b &lt; a (23)-(28)" causality="parameter" variability="fixed">
-      <Real unit="m" start="0.8"/>
+      <Real unit="m" start="0.8" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="J[1]" valueReference="57" description="Principal inertia J about B in S_B (Table 1), component 1" causality="parameter" variability="fixed">
-      <Real unit="kg.m2" start="2.0633"/>
+      <Real unit="kg.m2" start="2.0633" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="J[2]" valueReference="58" description="Principal inertia J about B in S_B (Table 1), component 2" causality="parameter" variability="fixed">
-      <Real unit="kg.m2" start="2.0651"/>
+      <Real unit="kg.m2" start="2.0651" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="J[3]" valueReference="59" description="Principal inertia J about B in S_B (Table 1), component 3" causality="parameter" variability="fixed">
-      <Real unit="kg.m2" start="1.9556"/>
+      <Real unit="kg.m2" start="1.9556" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="J_r" valueReference="60" description="Rotor moment of inertia J_r (17)" causality="parameter" variability="fixed">
-      <Real unit="kg.m2" start="0.001"/>
+      <Real unit="kg.m2" start="0.001" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="m_t" valueReference="61" description="Total empty mass m_t (without helium)" causality="parameter" variability="fixed">
-      <Real unit="kg" start="9.392"/>
+      <Real unit="kg" start="9.392" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="g" valueReference="62" description="Gravitational acceleration g" causality="parameter" variability="fixed">
-      <Real unit="m/s2" start="9.81"/>
+      <Real unit="m/s2" start="9.81" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="R_air" valueReference="63" description="Specific gas constant of air (56)" causality="parameter" variability="fixed">
-      <Real unit="J/(kg.K)" start="286.9"/>
+      <Real unit="J/(kg.K)" start="286.9" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="R_helium" valueReference="64" description="Specific gas constant of helium (56)" causality="parameter" variability="fixed">
-      <Real unit="J/(kg.K)" start="2077"/>
+      <Real unit="J/(kg.K)" start="2077" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="K1[1]" valueReference="65" description="Position proportional gain K1 (diagonal) (33), component 1" causality="parameter" variability="fixed">
-      <Real unit="1/s2" start="0.5"/>
+      <Real unit="1/s2" start="0.5" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="K1[2]" valueReference="66" description="Position proportional gain K1 (diagonal) (33), component 2" causality="parameter" variability="fixed">
-      <Real unit="1/s2" start="0.2"/>
+      <Real unit="1/s2" start="0.2" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="K1[3]" valueReference="67" description="Position proportional gain K1 (diagonal) (33), component 3" causality="parameter" variability="fixed">
-      <Real unit="1/s2" start="0.7"/>
+      <Real unit="1/s2" start="0.7" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="K2[1]" valueReference="68" description="Position derivative gain K2 (diagonal) (33), component 1" causality="parameter" variability="fixed">
-      <Real unit="1/s" start="2"/>
+      <Real unit="1/s" start="2" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="K2[2]" valueReference="69" description="Position derivative gain K2 (diagonal) (33), component 2" causality="parameter" variability="fixed">
-      <Real unit="1/s" start="1"/>
+      <Real unit="1/s" start="1" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="K2[3]" valueReference="70" description="Position derivative gain K2 (diagonal) (33), component 3" causality="parameter" variability="fixed">
-      <Real unit="1/s" start="3"/>
+      <Real unit="1/s" start="3" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="K3[1]" valueReference="71" description="Attitude proportional gain K3 (diagonal) (38), component 1" causality="parameter" variability="fixed">
-      <Real unit="1/s2" start="20"/>
+      <Real unit="1/s2" start="20" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="K3[2]" valueReference="72" description="Attitude proportional gain K3 (diagonal) (38), component 2" causality="parameter" variability="fixed">
-      <Real unit="1/s2" start="50"/>
+      <Real unit="1/s2" start="50" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="K3[3]" valueReference="73" description="Attitude proportional gain K3 (diagonal) (38), component 3" causality="parameter" variability="fixed">
-      <Real unit="1/s2" start="1"/>
+      <Real unit="1/s2" start="1" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="K4[1]" valueReference="74" description="Attitude derivative gain K4 (diagonal) (38), component 1" causality="parameter" variability="fixed">
-      <Real unit="1/s" start="10"/>
+      <Real unit="1/s" start="10" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="K4[2]" valueReference="75" description="Attitude derivative gain K4 (diagonal) (38), component 2" causality="parameter" variability="fixed">
-      <Real unit="1/s" start="20"/>
+      <Real unit="1/s" start="20" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="K4[3]" valueReference="76" description="Attitude derivative gain K4 (diagonal) (38), component 3" causality="parameter" variability="fixed">
-      <Real unit="1/s" start="1"/>
+      <Real unit="1/s" start="1" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="T_max[1]" valueReference="77" description="Torque command bound T_max (37), component 1" causality="parameter" variability="fixed">
-      <Real unit="N.m" start="16.3"/>
+      <Real unit="N.m" start="16.3" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="T_max[2]" valueReference="78" description="Torque command bound T_max (37), component 2" causality="parameter" variability="fixed">
-      <Real unit="N.m" start="14.1"/>
+      <Real unit="N.m" start="14.1" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="T_max[3]" valueReference="79" description="Torque command bound T_max (37), component 3" causality="parameter" variability="fixed">
-      <Real unit="N.m" start="0.58"/>
+      <Real unit="N.m" start="0.58" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="F_min[1]" valueReference="80" description="Lower force command bound F_min in S_G (32), component 1" causality="parameter" variability="fixed">
       <Real unit="N" start="-5.8"/>
@@ -338,10 +338,10 @@
       <Real unit="N" start="54.6"/>
     </ScalarVariable>
     <ScalarVariable name="T_nom" valueReference="86" description="Temperature the controller assumes (its design densities, Section 5)" causality="parameter" variability="fixed">
-      <Real unit="K" displayUnit="degC" start="293.15"/>
+      <Real unit="K" displayUnit="degC" start="293.15" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="p_nom" valueReference="87" description="Pressure the controller assumes (its design densities, Section 5)" causality="parameter" variability="fixed">
-      <Real unit="Pa" displayUnit="atm" start="101325"/>
+      <Real unit="Pa" displayUnit="atm" start="101325" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="r_start[1]" valueReference="88" description="Initial position of B in S_G (the vehicle starts there at rest, level), component 1" causality="parameter" variability="fixed">
       <Real unit="m" start="0"/>
@@ -359,10 +359,10 @@
       <String start=""/>
     </ScalarVariable>
     <ScalarVariable name="h" valueReference="93" description="Largest RK4 step" causality="parameter" variability="fixed">
-      <Real unit="s" displayUnit="ms" start="0.001"/>
+      <Real unit="s" displayUnit="ms" start="0.001" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="Ts" valueReference="94" description="Controller sample period (independent of the communication step; stable below about 9 ms)" causality="parameter" variability="fixed">
-      <Real unit="s" displayUnit="ms" start="0.001"/>
+      <Real unit="s" displayUnit="ms" start="0.001" min="0"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="HexaAirshipController" guid="{45ea542d-43a6-6b74-0d98-72d4c3358eff}" description="Flight controller of the hexa-rotor airship (dos Santos &amp; Cunha Jr. 2019): saturated position and attitude laws, allocation, waypoint mission" author="hexa-airship developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="hexa_airship 0.1.0" generationDateAndTime="2026-12-12T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="HexaAirshipController" guid="{a190389a-33cf-f4c0-0f30-aa5d931dec3b}" description="Flight controller of the hexa-rotor airship (dos Santos &amp; Cunha Jr. 2019): saturated position and attitude laws, allocation, waypoint mission" author="hexa-airship developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="hexa_airship 0.1.0" generationDateAndTime="2026-12-12T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="HexaAirshipController" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -77,25 +77,25 @@
   <DefaultExperiment startTime="0" stopTime="150" stepSize="0.001"/>
   <ModelVariables>
     <ScalarVariable name="omega_cmd[1]" valueReference="0" description="Rotor speed command wbar_i (43)-(44), component 1" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s"/>
+      <Real unit="rad/s" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="omega_cmd[2]" valueReference="1" description="Rotor speed command wbar_i (43)-(44), component 2" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s"/>
+      <Real unit="rad/s" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="omega_cmd[3]" valueReference="2" description="Rotor speed command wbar_i (43)-(44), component 3" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s"/>
+      <Real unit="rad/s" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="omega_cmd[4]" valueReference="3" description="Rotor speed command wbar_i (43)-(44), component 4" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s"/>
+      <Real unit="rad/s" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="omega_cmd[5]" valueReference="4" description="Rotor speed command wbar_i (43)-(44), component 5" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s"/>
+      <Real unit="rad/s" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="omega_cmd[6]" valueReference="5" description="Rotor speed command wbar_i (43)-(44), component 6" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s"/>
+      <Real unit="rad/s" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="F_cmd" valueReference="6" description="Force magnitude command |Fbar_G| (32)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N"/>
+      <Real unit="N" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="T_cmd[1]" valueReference="7" description="Torque command Tbar_c in S_B (37), component 1" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
@@ -116,10 +116,10 @@
       <Real unit="N"/>
     </ScalarVariable>
     <ScalarVariable name="phi_cmd" valueReference="13" description="Roll command phibar (40)-(41)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad" displayUnit="deg"/>
+      <Real unit="rad" displayUnit="deg" min="-3.141592653589793" max="3.141592653589793"/>
     </ScalarVariable>
     <ScalarVariable name="theta_cmd" valueReference="14" description="Pitch command thetabar (40)-(41)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad" displayUnit="deg"/>
+      <Real unit="rad" displayUnit="deg" min="-1.5707963267948966" max="1.5707963267948966"/>
     </ScalarVariable>
     <ScalarVariable name="r_ref[1]" valueReference="15" description="Position reference rbar in use, component 1" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
@@ -185,49 +185,49 @@
       <Real unit="rad" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="K1[1]" valueReference="36" description="Position proportional gain K1 (diagonal) (33), component 1" causality="parameter" variability="fixed">
-      <Real unit="1/s2" start="0.5"/>
+      <Real unit="1/s2" start="0.5" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="K1[2]" valueReference="37" description="Position proportional gain K1 (diagonal) (33), component 2" causality="parameter" variability="fixed">
-      <Real unit="1/s2" start="0.2"/>
+      <Real unit="1/s2" start="0.2" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="K1[3]" valueReference="38" description="Position proportional gain K1 (diagonal) (33), component 3" causality="parameter" variability="fixed">
-      <Real unit="1/s2" start="0.7"/>
+      <Real unit="1/s2" start="0.7" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="K2[1]" valueReference="39" description="Position derivative gain K2 (diagonal) (33), component 1" causality="parameter" variability="fixed">
-      <Real unit="1/s" start="2"/>
+      <Real unit="1/s" start="2" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="K2[2]" valueReference="40" description="Position derivative gain K2 (diagonal) (33), component 2" causality="parameter" variability="fixed">
-      <Real unit="1/s" start="1"/>
+      <Real unit="1/s" start="1" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="K2[3]" valueReference="41" description="Position derivative gain K2 (diagonal) (33), component 3" causality="parameter" variability="fixed">
-      <Real unit="1/s" start="3"/>
+      <Real unit="1/s" start="3" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="K3[1]" valueReference="42" description="Attitude proportional gain K3 (diagonal) (38), component 1" causality="parameter" variability="fixed">
-      <Real unit="1/s2" start="20"/>
+      <Real unit="1/s2" start="20" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="K3[2]" valueReference="43" description="Attitude proportional gain K3 (diagonal) (38), component 2" causality="parameter" variability="fixed">
-      <Real unit="1/s2" start="50"/>
+      <Real unit="1/s2" start="50" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="K3[3]" valueReference="44" description="Attitude proportional gain K3 (diagonal) (38), component 3" causality="parameter" variability="fixed">
-      <Real unit="1/s2" start="1"/>
+      <Real unit="1/s2" start="1" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="K4[1]" valueReference="45" description="Attitude derivative gain K4 (diagonal) (38), component 1" causality="parameter" variability="fixed">
-      <Real unit="1/s" start="10"/>
+      <Real unit="1/s" start="10" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="K4[2]" valueReference="46" description="Attitude derivative gain K4 (diagonal) (38), component 2" causality="parameter" variability="fixed">
-      <Real unit="1/s" start="20"/>
+      <Real unit="1/s" start="20" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="K4[3]" valueReference="47" description="Attitude derivative gain K4 (diagonal) (38), component 3" causality="parameter" variability="fixed">
-      <Real unit="1/s" start="1"/>
+      <Real unit="1/s" start="1" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="T_max[1]" valueReference="48" description="Torque command bound T_max (37), component 1" causality="parameter" variability="fixed">
-      <Real unit="N.m" start="16.3"/>
+      <Real unit="N.m" start="16.3" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="T_max[2]" valueReference="49" description="Torque command bound T_max (37), component 2" causality="parameter" variability="fixed">
-      <Real unit="N.m" start="14.1"/>
+      <Real unit="N.m" start="14.1" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="T_max[3]" valueReference="50" description="Torque command bound T_max (37), component 3" causality="parameter" variability="fixed">
-      <Real unit="N.m" start="0.58"/>
+      <Real unit="N.m" start="0.58" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="F_min[1]" valueReference="51" description="Lower force command bound F_min in S_G (32), component 1" causality="parameter" variability="fixed">
       <Real unit="N" start="-5.8"/>
@@ -248,64 +248,64 @@
       <Real unit="N" start="54.6"/>
     </ScalarVariable>
     <ScalarVariable name="T_nom" valueReference="57" description="Temperature the controller assumes (its design densities, Section 5)" causality="parameter" variability="fixed">
-      <Real unit="K" displayUnit="degC" start="293.15"/>
+      <Real unit="K" displayUnit="degC" start="293.15" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="p_nom" valueReference="58" description="Pressure the controller assumes (its design densities, Section 5)" causality="parameter" variability="fixed">
-      <Real unit="Pa" displayUnit="atm" start="101325"/>
+      <Real unit="Pa" displayUnit="atm" start="101325" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="k_f" valueReference="59" description="Thrust coefficient k_f, f_i = k_f w_i^2 (2)" causality="parameter" variability="fixed">
-      <Real unit="N.s2/rad2" start="0.000012838"/>
+      <Real unit="N.s2/rad2" start="0.000012838" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="k_tau" valueReference="60" description="Reaction-torque coefficient k_tau, tau_i = k_tau w_i^2 (3)" causality="parameter" variability="fixed">
-      <Real unit="N.m.s2/rad2" start="0.00000030811"/>
+      <Real unit="N.m.s2/rad2" start="0.00000030811" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="omega_max" valueReference="61" description="Largest rotor speed command wbar_max (4)" causality="parameter" variability="fixed">
-      <Real unit="rad/s" start="906.66"/>
+      <Real unit="rad/s" start="906.66" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="k_omega" valueReference="62" description="Rotor speed coefficient k_omega (4)" causality="parameter" variability="fixed">
-      <Real unit="1" start="1"/>
+      <Real unit="1" start="1" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="tau_omega" valueReference="63" description="Rotor time constant tau_omega (4)" causality="parameter" variability="fixed">
-      <Real unit="s" start="0.01"/>
+      <Real unit="s" start="0.01" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="l" valueReference="64" description="Arm length l (6)" causality="parameter" variability="fixed">
-      <Real unit="m" start="1"/>
+      <Real unit="m" start="1" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="V" valueReference="65" description="Balloon volume V, for lift and helium mass (7)" causality="parameter" variability="fixed">
-      <Real unit="m3" start="5.3"/>
+      <Real unit="m3" start="5.3" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="d" valueReference="66" description="Distance of the centre of buoyancy above the centre of mass (9)" causality="parameter" variability="fixed">
-      <Real unit="m" start="0.85"/>
+      <Real unit="m" start="0.85" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="a" valueReference="67" description="Equatorial semi-axis a of the oblate spheroid (23)-(28)" causality="parameter" variability="fixed">
-      <Real unit="m" start="1.25"/>
+      <Real unit="m" start="1.25" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="b" valueReference="68" description="Polar semi-axis b of the oblate spheroid, b &lt; a (23)-(28)" causality="parameter" variability="fixed">
-      <Real unit="m" start="0.8"/>
+      <Real unit="m" start="0.8" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="J[1]" valueReference="69" description="Principal inertia J about B in S_B (Table 1), component 1" causality="parameter" variability="fixed">
-      <Real unit="kg.m2" start="2.0633"/>
+      <Real unit="kg.m2" start="2.0633" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="J[2]" valueReference="70" description="Principal inertia J about B in S_B (Table 1), component 2" causality="parameter" variability="fixed">
-      <Real unit="kg.m2" start="2.0651"/>
+      <Real unit="kg.m2" start="2.0651" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="J[3]" valueReference="71" description="Principal inertia J about B in S_B (Table 1), component 3" causality="parameter" variability="fixed">
-      <Real unit="kg.m2" start="1.9556"/>
+      <Real unit="kg.m2" start="1.9556" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="J_r" valueReference="72" description="Rotor moment of inertia J_r (17)" causality="parameter" variability="fixed">
-      <Real unit="kg.m2" start="0.001"/>
+      <Real unit="kg.m2" start="0.001" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="m_t" valueReference="73" description="Total empty mass m_t (without helium)" causality="parameter" variability="fixed">
-      <Real unit="kg" start="9.392"/>
+      <Real unit="kg" start="9.392" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="g" valueReference="74" description="Gravitational acceleration g" causality="parameter" variability="fixed">
-      <Real unit="m/s2" start="9.81"/>
+      <Real unit="m/s2" start="9.81" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="R_air" valueReference="75" description="Specific gas constant of air (56)" causality="parameter" variability="fixed">
-      <Real unit="J/(kg.K)" start="286.9"/>
+      <Real unit="J/(kg.K)" start="286.9" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="R_helium" valueReference="76" description="Specific gas constant of helium (56)" causality="parameter" variability="fixed">
-      <Real unit="J/(kg.K)" start="2077"/>
+      <Real unit="J/(kg.K)" start="2077" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="r_start[1]" valueReference="77" description="Initial position of B in S_G (the vehicle starts there at rest, level), component 1" causality="parameter" variability="fixed">
       <Real unit="m" start="0"/>

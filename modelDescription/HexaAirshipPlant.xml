@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="HexaAirshipPlant" guid="{0d197572-c997-ff97-4ae7-2c98a7e99b88}" description="Hexa-rotor airship plant (dos Santos &amp; Cunha Jr. 2019): rigid body with rotor dynamics, aerostatics and oblate-spheroid added mass" author="hexa-airship developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="hexa_airship 0.1.0" generationDateAndTime="2026-12-12T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="HexaAirshipPlant" guid="{44dc7873-7ba3-8bbd-3378-7e6554628a66}" description="Hexa-rotor airship plant (dos Santos &amp; Cunha Jr. 2019): rigid body with rotor dynamics, aerostatics and oblate-spheroid added mass" author="hexa-airship developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="hexa_airship 0.1.0" generationDateAndTime="2026-12-12T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="HexaAirshipPlant" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -92,25 +92,25 @@
       <Real unit="m/s"/>
     </ScalarVariable>
     <ScalarVariable name="phi" valueReference="6" description="Roll angle phi, 1-2-3 Euler sequence" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad" displayUnit="deg"/>
+      <Real unit="rad" displayUnit="deg" min="-3.141592653589793" max="3.141592653589793"/>
     </ScalarVariable>
     <ScalarVariable name="theta" valueReference="7" description="Pitch angle theta, 1-2-3 Euler sequence" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad" displayUnit="deg"/>
+      <Real unit="rad" displayUnit="deg" min="-1.5707963267948966" max="1.5707963267948966"/>
     </ScalarVariable>
     <ScalarVariable name="psi" valueReference="8" description="Yaw angle psi, 1-2-3 Euler sequence" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad" displayUnit="deg"/>
+      <Real unit="rad" displayUnit="deg" min="-3.141592653589793" max="3.141592653589793"/>
     </ScalarVariable>
     <ScalarVariable name="q[1]" valueReference="9" description="Attitude as the body-to-ground unit quaternion (q_x, q_y, q_z, q_w); D^{B/G} = R(q)^T, component 1" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+      <Real unit="1" min="-1" max="1"/>
     </ScalarVariable>
     <ScalarVariable name="q[2]" valueReference="10" description="Attitude as the body-to-ground unit quaternion (q_x, q_y, q_z, q_w); D^{B/G} = R(q)^T, component 2" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+      <Real unit="1" min="-1" max="1"/>
     </ScalarVariable>
     <ScalarVariable name="q[3]" valueReference="11" description="Attitude as the body-to-ground unit quaternion (q_x, q_y, q_z, q_w); D^{B/G} = R(q)^T, component 3" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+      <Real unit="1" min="-1" max="1"/>
     </ScalarVariable>
     <ScalarVariable name="q[4]" valueReference="12" description="Attitude as the body-to-ground unit quaternion (q_x, q_y, q_z, q_w); D^{B/G} = R(q)^T, component 4" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+      <Real unit="1" min="-1" max="1"/>
     </ScalarVariable>
     <ScalarVariable name="Omega[1]" valueReference="13" description="Body rate Omega of S_B relative to S_G, in S_B, component 1" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
@@ -122,34 +122,34 @@
       <Real unit="rad/s"/>
     </ScalarVariable>
     <ScalarVariable name="omega[1]" valueReference="16" description="Rotor speed w_i (4), component 1" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s"/>
+      <Real unit="rad/s" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="omega[2]" valueReference="17" description="Rotor speed w_i (4), component 2" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s"/>
+      <Real unit="rad/s" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="omega[3]" valueReference="18" description="Rotor speed w_i (4), component 3" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s"/>
+      <Real unit="rad/s" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="omega[4]" valueReference="19" description="Rotor speed w_i (4), component 4" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s"/>
+      <Real unit="rad/s" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="omega[5]" valueReference="20" description="Rotor speed w_i (4), component 5" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s"/>
+      <Real unit="rad/s" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="omega[6]" valueReference="21" description="Rotor speed w_i (4), component 6" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s"/>
+      <Real unit="rad/s" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="F_b" valueReference="22" description="Aerostatic lift V g rho_air (7)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N"/>
+      <Real unit="N" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="rho_air" valueReference="23" description="Air density p/(R_air T) (56)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="kg/m3"/>
+      <Real unit="kg/m3" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="rho_helium" valueReference="24" description="Helium density p/(R_helium T) (56)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="kg/m3"/>
+      <Real unit="kg/m3" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="omega_hover" valueReference="25" description="Rotor speed that balances m g - F_b at the current ambient" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s"/>
+      <Real unit="rad/s" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="omega_cmd[1]" valueReference="26" description="Rotor speed command wbar_i, clamped by the plant to [0, omega_max] (4); start: nominal hover, component 1" causality="input" variability="continuous">
       <Real unit="rad/s" start="703.7521604832515"/>
@@ -188,64 +188,64 @@
       <Real unit="N.m" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="T_amb" valueReference="38" description="Ambient temperature T of the plant's air and helium (56); tunable, effective from the next step" causality="parameter" variability="tunable">
-      <Real unit="K" displayUnit="degC" start="293.15"/>
+      <Real unit="K" displayUnit="degC" start="293.15" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="p_amb" valueReference="39" description="Ambient pressure p of the plant's air and helium (56); tunable, effective from the next step" causality="parameter" variability="tunable">
-      <Real unit="Pa" displayUnit="atm" start="101325"/>
+      <Real unit="Pa" displayUnit="atm" start="101325" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="k_f" valueReference="40" description="Thrust coefficient k_f, f_i = k_f w_i^2 (2)" causality="parameter" variability="fixed">
-      <Real unit="N.s2/rad2" start="0.000012838"/>
+      <Real unit="N.s2/rad2" start="0.000012838" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="k_tau" valueReference="41" description="Reaction-torque coefficient k_tau, tau_i = k_tau w_i^2 (3)" causality="parameter" variability="fixed">
-      <Real unit="N.m.s2/rad2" start="0.00000030811"/>
+      <Real unit="N.m.s2/rad2" start="0.00000030811" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="omega_max" valueReference="42" description="Largest rotor speed command wbar_max (4)" causality="parameter" variability="fixed">
-      <Real unit="rad/s" start="906.66"/>
+      <Real unit="rad/s" start="906.66" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="k_omega" valueReference="43" description="Rotor speed coefficient k_omega (4)" causality="parameter" variability="fixed">
-      <Real unit="1" start="1"/>
+      <Real unit="1" start="1" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="tau_omega" valueReference="44" description="Rotor time constant tau_omega (4)" causality="parameter" variability="fixed">
-      <Real unit="s" start="0.01"/>
+      <Real unit="s" start="0.01" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="l" valueReference="45" description="Arm length l (6)" causality="parameter" variability="fixed">
-      <Real unit="m" start="1"/>
+      <Real unit="m" start="1" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="V" valueReference="46" description="Balloon volume V, for lift and helium mass (7)" causality="parameter" variability="fixed">
-      <Real unit="m3" start="5.3"/>
+      <Real unit="m3" start="5.3" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="d" valueReference="47" description="Distance of the centre of buoyancy above the centre of mass (9)" causality="parameter" variability="fixed">
-      <Real unit="m" start="0.85"/>
+      <Real unit="m" start="0.85" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="a" valueReference="48" description="Equatorial semi-axis a of the oblate spheroid (23)-(28)" causality="parameter" variability="fixed">
-      <Real unit="m" start="1.25"/>
+      <Real unit="m" start="1.25" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="b" valueReference="49" description="Polar semi-axis b of the oblate spheroid, b &lt; a (23)-(28)" causality="parameter" variability="fixed">
-      <Real unit="m" start="0.8"/>
+      <Real unit="m" start="0.8" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="J[1]" valueReference="50" description="Principal inertia J about B in S_B (Table 1), component 1" causality="parameter" variability="fixed">
-      <Real unit="kg.m2" start="2.0633"/>
+      <Real unit="kg.m2" start="2.0633" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="J[2]" valueReference="51" description="Principal inertia J about B in S_B (Table 1), component 2" causality="parameter" variability="fixed">
-      <Real unit="kg.m2" start="2.0651"/>
+      <Real unit="kg.m2" start="2.0651" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="J[3]" valueReference="52" description="Principal inertia J about B in S_B (Table 1), component 3" causality="parameter" variability="fixed">
-      <Real unit="kg.m2" start="1.9556"/>
+      <Real unit="kg.m2" start="1.9556" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="J_r" valueReference="53" description="Rotor moment of inertia J_r (17)" causality="parameter" variability="fixed">
-      <Real unit="kg.m2" start="0.001"/>
+      <Real unit="kg.m2" start="0.001" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="m_t" valueReference="54" description="Total empty mass m_t (without helium)" causality="parameter" variability="fixed">
-      <Real unit="kg" start="9.392"/>
+      <Real unit="kg" start="9.392" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="g" valueReference="55" description="Gravitational acceleration g" causality="parameter" variability="fixed">
-      <Real unit="m/s2" start="9.81"/>
+      <Real unit="m/s2" start="9.81" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="R_air" valueReference="56" description="Specific gas constant of air (56)" causality="parameter" variability="fixed">
-      <Real unit="J/(kg.K)" start="286.9"/>
+      <Real unit="J/(kg.K)" start="286.9" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="R_helium" valueReference="57" description="Specific gas constant of helium (56)" causality="parameter" variability="fixed">
-      <Real unit="J/(kg.K)" start="2077"/>
+      <Real unit="J/(kg.K)" start="2077" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="r_start[1]" valueReference="58" description="Initial position of B in S_G (the vehicle starts there at rest, level), component 1" causality="parameter" variability="fixed">
       <Real unit="m" start="0"/>
@@ -260,7 +260,7 @@
       <Real unit="rad" displayUnit="deg" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="h" valueReference="62" description="Largest RK4 step inside a communication step" causality="parameter" variability="fixed">
-      <Real unit="s" displayUnit="ms" start="0.001"/>
+      <Real unit="s" displayUnit="ms" start="0.001" min="0"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

@@ -51,7 +51,8 @@ def test_non_finite_input_is_rejected(value: float) -> None:
 def test_non_physical_ambient_is_rejected_before_and_during_the_run(name: str, value: float, words: str) -> None:
     fmu = Fmu(CLOSED_LOOP).instantiate()
     assert status_of(fmu.slave.setReal, [fmu.vr[name]], [value]) == FMI_ERROR
-    assert any(name in m and words in m for m in fmu.errors()), fmu.errors()
+    # Named, with the reason: the physical check, or the declared range (min = 0).
+    assert any(name in m and (words in m or "outside [0, inf]" in m) for m in fmu.errors()), fmu.errors()
     fmu.slave.freeInstance()
     fmu = started()
     fmu.step(0.01)
@@ -65,7 +66,7 @@ def test_non_physical_ambient_is_rejected_before_and_during_the_run(name: str, v
 def test_non_physical_table_1_parameter_is_rejected_by_name(name: str, value: float, field: str) -> None:
     fmu = Fmu(PLANT).instantiate()
     assert status_of(fmu.slave.setReal, [fmu.vr[name]], [value]) == FMI_ERROR
-    assert any(name in m and field in m for m in fmu.errors()), fmu.errors()
+    assert any(name in m and (field in m or "outside [0, inf]" in m) for m in fmu.errors()), fmu.errors()
     fmu.slave.freeInstance()
 
 

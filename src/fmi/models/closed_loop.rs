@@ -33,14 +33,14 @@ impl FmuModel for ClosedLoopFmu {
         outputs.extend(b.output(
             "omega_cmd",
             6,
-            RealAttrs::unit("rad/s"),
+            RealAttrs::unit("rad/s").min(0.0),
             "Rotor speed command wbar_i applied now (43)-(44)",
             |m, i| m.running.held_output().rotor_speed_cmd_rad_s[i],
         ));
         outputs.extend(b.output(
             "F_cmd",
             1,
-            RealAttrs::unit("N"),
+            RealAttrs::unit("N").min(0.0),
             "Force magnitude command |Fbar_G| (32)",
             |m, _| m.running.held_output().force_magnitude_cmd_n,
         ));
@@ -69,7 +69,7 @@ impl FmuModel for ClosedLoopFmu {
             "h",
             &[1e-3],
             Variability::Fixed,
-            RealAttrs::unit("s").display("ms"),
+            RealAttrs::unit("s").display("ms").min(0.0),
             "Largest RK4 step",
             |m, _| m.config.integration_step_s,
             |m, _, x| {
@@ -81,7 +81,7 @@ impl FmuModel for ClosedLoopFmu {
             "Ts",
             &[1e-3],
             Variability::Fixed,
-            RealAttrs::unit("s").display("ms"),
+            RealAttrs::unit("s").display("ms").min(0.0),
             "Controller sample period (independent of the communication step; stable below about 9 ms)",
             |m, _| m.config.controller_period_s,
             |m, _, x| {

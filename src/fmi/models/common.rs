@@ -17,7 +17,7 @@ macro_rules! vehicle_scalar {
             $name,
             &[d.$field],
             Variability::Fixed,
-            RealAttrs::unit($unit),
+            RealAttrs::unit($unit).min(0.0),
             $desc,
             move |m, _| get(m).$field,
             move |m, _, x| {
@@ -94,7 +94,7 @@ pub fn vehicle_parameters<M: 'static>(b: &mut TableBuilder<M>, f: Field<M, Vehic
         "J",
         &VehicleParams::default().inertia_kg_m2,
         Variability::Fixed,
-        RealAttrs::unit("kg.m2"),
+        RealAttrs::unit("kg.m2").min(0.0),
         "Principal inertia J about B in S_B (Table 1)",
         move |m, i| get(m).inertia_kg_m2[i],
         move |m, i, x| {
@@ -214,7 +214,12 @@ pub fn controller_parameters<M: 'static>(b: &mut TableBuilder<M>, f: Field<M, Co
             name,
             &start,
             Variability::Fixed,
-            RealAttrs::unit(unit),
+            // Gains and torque bounds are positive; force bounds are signed.
+            if name.starts_with('F') {
+                RealAttrs::unit(unit)
+            } else {
+                RealAttrs::unit(unit).min(0.0)
+            },
             description,
             move |m, i| field(get(m))[i],
             move |m, i, x| {
@@ -227,7 +232,7 @@ pub fn controller_parameters<M: 'static>(b: &mut TableBuilder<M>, f: Field<M, Co
         "T_nom",
         &[d.nominal_ambient.temperature_k],
         Variability::Fixed,
-        RealAttrs::unit("K").display("degC"),
+        RealAttrs::unit("K").display("degC").min(0.0),
         "Temperature the controller assumes (its design densities, Section 5)",
         move |m, _| get(m).nominal_ambient.temperature_k,
         move |m, _, x| {
@@ -239,7 +244,7 @@ pub fn controller_parameters<M: 'static>(b: &mut TableBuilder<M>, f: Field<M, Co
         "p_nom",
         &[d.nominal_ambient.pressure_pa],
         Variability::Fixed,
-        RealAttrs::unit("Pa").display("atm"),
+        RealAttrs::unit("Pa").display("atm").min(0.0),
         "Pressure the controller assumes (its design densities, Section 5)",
         move |m, _| get(m).nominal_ambient.pressure_pa,
         move |m, _, x| {
@@ -256,7 +261,7 @@ pub fn ambient_parameters<M: 'static>(b: &mut TableBuilder<M>, f: Field<M, Ambie
         "T_amb",
         &[Ambient::NOMINAL.temperature_k],
         Variability::Tunable,
-        RealAttrs::unit("K").display("degC"),
+        RealAttrs::unit("K").display("degC").min(0.0),
         "Ambient temperature T of the plant's air and helium (56); tunable, effective from the next step",
         move |m, _| get(m).temperature_k,
         move |m, _, x| {
@@ -268,7 +273,7 @@ pub fn ambient_parameters<M: 'static>(b: &mut TableBuilder<M>, f: Field<M, Ambie
         "p_amb",
         &[Ambient::NOMINAL.pressure_pa],
         Variability::Tunable,
-        RealAttrs::unit("Pa").display("atm"),
+        RealAttrs::unit("Pa").display("atm").min(0.0),
         "Ambient pressure p of the plant's air and helium (56); tunable, effective from the next step",
         move |m, _| get(m).pressure_pa,
         move |m, _, x| {
@@ -342,31 +347,46 @@ pub fn plant_outputs<M: 'static>(b: &mut TableBuilder<M>, view: PlantView<M>) ->
             s(m).velocity()[i]
         }),
     );
-    refs.extend(b.output(
-        "phi",
-        1,
-        RealAttrs::unit("rad").display("deg"),
-        "Roll angle phi, 1-2-3 Euler sequence",
-        move |m, _| s(m).euler().phi,
-    ));
-    refs.extend(b.output(
-        "theta",
-        1,
-        RealAttrs::unit("rad").display("deg"),
-        "Pitch angle theta, 1-2-3 Euler sequence",
-        move |m, _| s(m).euler().theta,
-    ));
-    refs.extend(b.output(
-        "psi",
-        1,
-        RealAttrs::unit("rad").display("deg"),
-        "Yaw angle psi, 1-2-3 Euler sequence",
-        move |m, _| s(m).euler().psi,
-    ));
+    refs.extend(
+        b.output(
+            "phi",
+            1,
+            RealAttrs::unit("rad")
+                .display("deg")
+                .min(-std::f64::consts::PI)
+                .max(std::f64::consts::PI),
+            "Roll angle phi, 1-2-3 Euler sequence",
+            move |m, _| s(m).euler().phi,
+        ),
+    );
+    refs.extend(
+        b.output(
+            "theta",
+            1,
+            RealAttrs::unit("rad")
+                .display("deg")
+                .min(-std::f64::consts::PI / 2.0)
+                .max(std::f64::consts::PI / 2.0),
+            "Pitch angle theta, 1-2-3 Euler sequence",
+            move |m, _| s(m).euler().theta,
+        ),
+    );
+    refs.extend(
+        b.output(
+            "psi",
+            1,
+            RealAttrs::unit("rad")
+                .display("deg")
+                .min(-std::f64::consts::PI)
+                .max(std::f64::consts::PI),
+            "Yaw angle psi, 1-2-3 Euler sequence",
+            move |m, _| s(m).euler().psi,
+        ),
+    );
     refs.extend(b.output(
         "q",
         4,
-        RealAttrs::unit("1"),
+        RealAttrs::unit("1").min(-1.0).max(1.0),
         "Attitude as the body-to-ground unit quaternion (q_x, q_y, q_z, q_w); D^{B/G} = R(q)^T",
         move |m, i| s(m).quaternion().coords[i],
     ));
@@ -380,35 +400,35 @@ pub fn plant_outputs<M: 'static>(b: &mut TableBuilder<M>, view: PlantView<M>) ->
     refs.extend(b.output(
         "omega",
         6,
-        RealAttrs::unit("rad/s"),
+        RealAttrs::unit("rad/s").min(0.0),
         "Rotor speed w_i (4)",
         move |m, i| s(m).rotor_speeds()[i],
     ));
     refs.extend(b.output(
         "F_b",
         1,
-        RealAttrs::unit("N"),
+        RealAttrs::unit("N").min(0.0),
         "Aerostatic lift V g rho_air (7)",
         move |m, _| view(m).0.lift_n(),
     ));
     refs.extend(b.output(
         "rho_air",
         1,
-        RealAttrs::unit("kg/m3"),
+        RealAttrs::unit("kg/m3").min(0.0),
         "Air density p/(R_air T) (56)",
         move |m, _| view(m).0.densities().air_kg_m3,
     ));
     refs.extend(b.output(
         "rho_helium",
         1,
-        RealAttrs::unit("kg/m3"),
+        RealAttrs::unit("kg/m3").min(0.0),
         "Helium density p/(R_helium T) (56)",
         move |m, _| view(m).0.densities().helium_kg_m3,
     ));
     refs.extend(b.output(
         "omega_hover",
         1,
-        RealAttrs::unit("rad/s"),
+        RealAttrs::unit("rad/s").min(0.0),
         "Rotor speed that balances m g - F_b at the current ambient",
         move |m, _| view(m).0.hover_rotor_speed_rad_s(),
     ));

@@ -80,14 +80,14 @@ impl FmuModel for ControllerFmu {
         let mut outputs = b.output(
             "omega_cmd",
             6,
-            RealAttrs::unit("rad/s"),
+            RealAttrs::unit("rad/s").min(0.0),
             "Rotor speed command wbar_i (43)-(44)",
             |m, i| m.output.rotor_speed_cmd_rad_s[i],
         );
         outputs.extend(b.output(
             "F_cmd",
             1,
-            RealAttrs::unit("N"),
+            RealAttrs::unit("N").min(0.0),
             "Force magnitude command |Fbar_G| (32)",
             |m, _| m.output.force_magnitude_cmd_n,
         ));
@@ -105,20 +105,30 @@ impl FmuModel for ControllerFmu {
             "Force command Fbar_G in S_G (32)",
             |m, i| m.output.force_cmd_g_n[i],
         ));
-        outputs.extend(b.output(
-            "phi_cmd",
-            1,
-            RealAttrs::unit("rad").display("deg"),
-            "Roll command phibar (40)-(41)",
-            |m, _| m.output.attitude_cmd.phi,
-        ));
-        outputs.extend(b.output(
-            "theta_cmd",
-            1,
-            RealAttrs::unit("rad").display("deg"),
-            "Pitch command thetabar (40)-(41)",
-            |m, _| m.output.attitude_cmd.theta,
-        ));
+        outputs.extend(
+            b.output(
+                "phi_cmd",
+                1,
+                RealAttrs::unit("rad")
+                    .display("deg")
+                    .min(-std::f64::consts::PI)
+                    .max(std::f64::consts::PI),
+                "Roll command phibar (40)-(41)",
+                |m, _| m.output.attitude_cmd.phi,
+            ),
+        );
+        outputs.extend(
+            b.output(
+                "theta_cmd",
+                1,
+                RealAttrs::unit("rad")
+                    .display("deg")
+                    .min(-std::f64::consts::PI / 2.0)
+                    .max(std::f64::consts::PI / 2.0),
+                "Pitch command thetabar (40)-(41)",
+                |m, _| m.output.attitude_cmd.theta,
+            ),
+        );
         outputs.extend(b.output(
             "r_ref",
             3,

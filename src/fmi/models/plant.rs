@@ -74,7 +74,7 @@ impl FmuModel for PlantFmu {
             "h",
             &[1e-3],
             Variability::Fixed,
-            RealAttrs::unit("s").display("ms"),
+            RealAttrs::unit("s").display("ms").min(0.0),
             "Largest RK4 step inside a communication step",
             |m, _| m.integration_step_s,
             |m, _, x| {
