@@ -4,7 +4,7 @@
 //! `OUTDIR/<modelIdentifier>.fmu` with `binaries/linux64/<modelIdentifier>.so`
 //! (a copy of LIBRARY), `modelDescription.xml` and `documentation/index.html`.
 
-use hexa_airship::fmi::{documentation_fragments, model_descriptions};
+use hexa_airship::fmi::{ModelDocument, model_documents};
 use std::io::Write;
 use std::path::Path;
 use std::process::ExitCode;
@@ -17,53 +17,54 @@ fn escape(text: &str) -> String {
         .replace('"', "&quot;")
 }
 
-/// The variables table of `index.html`, read from the model description itself.
-fn variables_html(xml: &str) -> String {
-    let mut rows = String::new();
-    for chunk in xml.split("<ScalarVariable ").skip(1) {
-        let attr = |name: &str| {
-            chunk
-                .split(&format!(" {name}=\""))
-                .nth(1)
-                .or_else(|| chunk.strip_prefix(&format!("{name}=\"")))
-                .and_then(|rest| rest.split('"').next())
-                .unwrap_or("")
-                .to_owned()
-        };
-        rows.push_str(&format!(
-            "<tr><td><code>{}</code></td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n",
-            attr("name"),
-            attr("causality"),
-            attr("variability"),
-            attr("unit"),
-            attr("start"),
-            attr("description")
-        ));
-    }
+/// The variables table of `index.html`.
+fn variables_html(rows: &[[String; 6]]) -> String {
+    let body: String = rows
+        .iter()
+        .map(|r| {
+            format!(
+                "<tr><td><code>{}</code></td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n",
+                escape(&r[0]),
+                escape(&r[1]),
+                escape(&r[2]),
+                escape(&r[3]),
+                escape(&r[4]),
+                escape(&r[5])
+            )
+        })
+        .collect();
     format!(
-        "<table border=\"1\" cellpadding=\"3\"><tr><th>name</th><th>causality</th><th>variability</th><th>unit</th><th>start</th><th>description</th></tr>\n{rows}</table>"
+        "<table border=\"1\" cellpadding=\"3\"><tr><th>name</th><th>causality</th><th>variability</th><th>unit</th><th>start</th><th>description</th></tr>\n{body}</table>"
     )
 }
 
-fn index_html(id: &str, xml: &str, fragment: &str) -> String {
+fn index_html(doc: &ModelDocument) -> String {
+    let id = doc.identifier;
+    // The plant's ambient where the model has it, else the controller's assumed one.
+    let has = |name: &str| doc.variables.iter().any(|v| v[0] == name);
+    let start_values = if has("T_amb") {
+        "{'T_amb': 303.15, 'p_amb': 90000.0}"
+    } else {
+        "{'T_nom': 288.15, 'p_nom': 95000.0}"
+    };
+    let example =
+        format!("from fmpy import simulate_fmu\nresult = simulate_fmu('{id}.fmu', start_values={start_values})");
     format!(
         "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>{id}</title></head><body>\n<h1>{id}</h1>\n\
          <p>FMI 2.0 co-simulation FMU of the hexa-rotor airship of dos Santos &amp; Cunha Jr., \"Flight control of a hexa-rotor airship: \
          Uncertainty quantification for a range of temperature and pressure conditions\", ISA Transactions (2019). Equation numbers are the paper's. \
-         SI units; angles in rad; ground frame z up.</p>\n<h2>Equations</h2>\n{fragment}\n\
-         <h2>Example</h2>\n<pre>{}</pre>\n<h2>Variables</h2>\n{}\n</body></html>\n",
-        escape(&format!(
-            "from fmpy import simulate_fmu\nresult = simulate_fmu('{id}.fmu', start_values={{'T_amb': 303.15, 'p_amb': 90000.0}})\nprint(result['time'][-1], result['r[3]'][-1] if 'r[3]' in result.dtype.names else '')"
-        )),
-        variables_html(xml)
+         SI units; angles in rad; ground frame z up.</p>\n<h2>Equations</h2>\n{}\n<h2>Example</h2>\n<pre>{}</pre>\n<h2>Variables</h2>\n{}\n</body></html>\n",
+        doc.equations_html,
+        escape(&example),
+        variables_html(&doc.variables)
     )
 }
 
 fn write_descriptions(dir: &Path) -> Result<(), String> {
     std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
-    for (id, xml) in model_descriptions() {
-        let path = dir.join(format!("{id}.xml"));
-        std::fs::write(&path, xml).map_err(|e| format!("{}: {e}", path.display()))?;
+    for doc in model_documents() {
+        let path = dir.join(format!("{}.xml", doc.identifier));
+        std::fs::write(&path, &doc.xml).map_err(|e| format!("{}: {e}", path.display()))?;
         println!("wrote {}", path.display());
     }
     Ok(())
@@ -72,16 +73,15 @@ fn write_descriptions(dir: &Path) -> Result<(), String> {
 fn build_fmus(library: &Path, out: &Path) -> Result<(), String> {
     let binary = std::fs::read(library).map_err(|e| format!("{}: {e} (build the cdylib first)", library.display()))?;
     std::fs::create_dir_all(out).map_err(|e| format!("{}: {e}", out.display()))?;
-    let docs = documentation_fragments();
-    for (id, xml) in model_descriptions() {
+    for doc in model_documents() {
+        let id = doc.identifier;
         let path = out.join(format!("{id}.fmu"));
         let file = std::fs::File::create(&path).map_err(|e| format!("{}: {e}", path.display()))?;
         let mut zip = zip::ZipWriter::new(file);
         let options = SimpleFileOptions::default().compression_method(zip::CompressionMethod::Deflated);
-        let fragment = docs.iter().find(|(d, _)| *d == id).map_or("", |(_, f)| f);
-        let documentation = index_html(id, &xml, fragment);
+        let documentation = index_html(&doc);
         let entries: [(String, &[u8]); 3] = [
-            ("modelDescription.xml".into(), xml.as_bytes()),
+            ("modelDescription.xml".into(), doc.xml.as_bytes()),
             (format!("binaries/linux64/{id}.so"), &binary),
             ("documentation/index.html".into(), documentation.as_bytes()),
         ];
