@@ -196,16 +196,26 @@ impl<M: FmuModel> Instance<M> {
     /// Runs `apply` (a batch of writes, which returns whether it touched a
     /// parameter and what it assigned) so that a rejected value leaves the
     /// instance as it was, then re-validates the parameters.
+    ///
+    /// With `snapshot = false` (a batch already checked to hold inputs only,
+    /// whose setters cannot fail) the model is not copied: that is the
+    /// per-step path of a co-simulation master.
     fn set_batch(
         &mut self,
         function: &str,
+        snapshot: bool,
         apply: impl FnOnce(&mut Self) -> Result<(bool, Vec<String>), Fmi2Status>,
     ) -> Fmi2Status {
-        let before = self.model.clone();
+        let before = snapshot.then(|| self.model.clone());
+        let restore = |inst: &mut Self, before: Option<M>| {
+            if let Some(model) = before {
+                inst.model = model;
+            }
+        };
         let (touched_parameter, assigned) = match apply(self) {
             Ok(p) => p,
             Err(status) => {
-                self.model = before;
+                restore(self, before);
                 return status;
             }
         };
@@ -215,7 +225,7 @@ impl<M: FmuModel> Instance<M> {
                 _ => self.model.initialize(self.start_time_s),
             };
             if let Err(message) = result {
-                self.model = before;
+                restore(self, before);
                 return self.fail(&format!("{function}: {} rejected: {message}", assigned.join(", ")));
             }
         }
@@ -347,39 +357,53 @@ impl<M: FmuModel> Component for Instance<M> {
         if !check_len(vrs, values.len()) {
             return self.fail("fmi2SetReal: length mismatch");
         }
-        self.set_batch("fmi2SetReal", |inst| {
-            let mut parameter = false;
-            let mut assigned = Vec::new();
-            for (vr, &x) in vrs.iter().zip(values) {
-                let v = inst.lookup(&meta, *vr, "fmi2SetReal")?;
-                parameter |= inst.check_settable(v, "fmi2SetReal")?;
-                let Kind::Real {
-                    set: Some(set),
-                    min,
-                    max,
-                    ..
-                } = &v.kind
-                else {
-                    return Err(inst.fail(&format!(
-                        "fmi2SetReal: {} (value reference {vr}) is not a settable Real",
-                        v.name
-                    )));
-                };
-                if !x.is_finite() {
-                    return Err(inst.fail(&format!("fmi2SetReal: {} = {x} rejected: must be finite", v.name)));
-                }
-                if min.is_some_and(|m| x < m) || max.is_some_and(|m| x > m) {
-                    return Err(inst.fail(&format!(
-                        "fmi2SetReal: {} = {x} rejected: outside [{}, {}]",
-                        v.name,
-                        min.unwrap_or(f64::NEG_INFINITY),
-                        max.unwrap_or(f64::INFINITY)
-                    )));
-                }
+        // First check every element, so that a rejected one leaves nothing
+        // written; then write.
+        let mut checked = Vec::with_capacity(vrs.len());
+        let mut parameter = false;
+        for (vr, &x) in vrs.iter().zip(values) {
+            let v = match self.lookup(&meta, *vr, "fmi2SetReal") {
+                Ok(v) => v,
+                Err(status) => return status,
+            };
+            match self.check_settable(v, "fmi2SetReal") {
+                Ok(p) => parameter |= p,
+                Err(status) => return status,
+            }
+            let Kind::Real {
+                set: Some(set),
+                min,
+                max,
+                ..
+            } = &v.kind
+            else {
+                return self.fail(&format!(
+                    "fmi2SetReal: {} (value reference {vr}) is not a settable Real",
+                    v.name
+                ));
+            };
+            if !x.is_finite() {
+                return self.fail(&format!("fmi2SetReal: {} = {x} rejected: must be finite", v.name));
+            }
+            if min.is_some_and(|m| x < m) || max.is_some_and(|m| x > m) {
+                return self.fail(&format!(
+                    "fmi2SetReal: {} = {x} rejected: outside [{}, {}]",
+                    v.name,
+                    min.unwrap_or(f64::NEG_INFINITY),
+                    max.unwrap_or(f64::INFINITY)
+                ));
+            }
+            checked.push((v, set, x));
+        }
+        self.set_batch("fmi2SetReal", parameter, |inst| {
+            let mut assigned = Vec::with_capacity(checked.len());
+            for (v, set, x) in checked {
                 if let Err(message) = set(&mut inst.model, x) {
                     return Err(inst.fail(&format!("fmi2SetReal: {} = {x} rejected: {message}", v.name)));
                 }
-                assigned.push(format!("{} = {x}", v.name));
+                if parameter {
+                    assigned.push(format!("{} = {x}", v.name));
+                }
             }
             Ok((parameter, assigned))
         })
@@ -409,7 +433,7 @@ impl<M: FmuModel> Component for Instance<M> {
 
     fn set_boolean(&mut self, vrs: &[u32], values: &[bool]) -> Fmi2Status {
         let meta = Arc::clone(&self.meta);
-        self.set_batch("fmi2SetBoolean", |inst| {
+        self.set_batch("fmi2SetBoolean", true, |inst| {
             let mut parameter = false;
             let mut assigned = Vec::new();
             for (vr, &x) in vrs.iter().zip(values) {
@@ -452,7 +476,7 @@ impl<M: FmuModel> Component for Instance<M> {
 
     fn set_string(&mut self, vrs: &[u32], values: &[String]) -> Fmi2Status {
         let meta = Arc::clone(&self.meta);
-        self.set_batch("fmi2SetString", |inst| {
+        self.set_batch("fmi2SetString", true, |inst| {
             let mut parameter = false;
             let mut assigned = Vec::new();
             for (vr, x) in vrs.iter().zip(values) {

@@ -268,7 +268,9 @@ impl<M: 'static> TableBuilder<M> {
         )
     }
 
-    /// Real inputs `name[1..n]` with start values.
+    /// Real inputs `name[1..n]` with start values. The setter cannot fail:
+    /// the instance has checked the value (finite, in range) before, so a
+    /// batch of inputs is written without a snapshot of the model.
     pub fn input<G, S>(
         &mut self,
         name: &str,
@@ -280,7 +282,7 @@ impl<M: 'static> TableBuilder<M> {
     ) -> Refs
     where
         G: Fn(&M, usize) -> f64 + Send + Sync + Clone + 'static,
-        S: Fn(&mut M, usize, f64) -> Result<(), String> + Send + Sync + Clone + 'static,
+        S: Fn(&mut M, usize, f64) + Send + Sync + Clone + 'static,
     {
         self.real_block(
             name,
@@ -291,7 +293,10 @@ impl<M: 'static> TableBuilder<M> {
             Variability::Continuous,
             Some(starts),
             get,
-            Some(set),
+            Some(move |m: &mut M, i: usize, x: f64| {
+                set(m, i, x);
+                Ok(())
+            }),
         )
     }
 
@@ -321,24 +326,6 @@ impl<M: 'static> TableBuilder<M> {
             Some(starts),
             get,
             Some(set),
-        )
-    }
-
-    /// A Real calculated parameter.
-    pub fn calculated_parameter<G>(&mut self, name: &str, attrs: RealAttrs, description: &str, get: G) -> Refs
-    where
-        G: Fn(&M, usize) -> f64 + Send + Sync + Clone + 'static,
-    {
-        self.real_block(
-            name,
-            1,
-            attrs,
-            description,
-            Causality::CalculatedParameter,
-            Variability::Fixed,
-            None,
-            get,
-            None::<fn(&mut M, usize, f64) -> Result<(), String>>,
         )
     }
 

@@ -462,10 +462,7 @@ pub fn disturbance_inputs<M: 'static>(b: &mut TableBuilder<M>, f: Field<M, Plant
         RealAttrs::unit("N"),
         "External disturbance force F_d in S_G (13)",
         move |m, i| get(m).disturbance_force_g_n[i],
-        move |m, i, x| {
-            get_mut(m).disturbance_force_g_n[i] = x;
-            Ok(())
-        },
+        move |m, i, x| get_mut(m).disturbance_force_g_n[i] = x,
     );
     b.input(
         "T_dist",
@@ -473,9 +470,6 @@ pub fn disturbance_inputs<M: 'static>(b: &mut TableBuilder<M>, f: Field<M, Plant
         RealAttrs::unit("N.m"),
         "External disturbance torque T_d in S_B (17)",
         move |m, i| get(m).disturbance_torque_b_n_m[i],
-        move |m, i, x| {
-            get_mut(m).disturbance_torque_b_n_m[i] = x;
-            Ok(())
-        },
+        move |m, i, x| get_mut(m).disturbance_torque_b_n_m[i] = x,
     );
 }

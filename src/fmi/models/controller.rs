@@ -29,6 +29,9 @@ pub struct ControllerFmu {
     external_reference: Reference,
     reference: Reference,
     output: ControllerOutput,
+    /// True while `reference` and `output` belong to the current inputs and
+    /// time: a master's get-then-step evaluates the sample once, not twice.
+    outputs_current: bool,
 }
 
 impl ControllerFmu {
@@ -56,18 +59,18 @@ impl ControllerFmu {
     }
 }
 
-fn vector_input<M: 'static>(
-    b: &mut TableBuilder<M>,
+fn vector_input(
+    b: &mut TableBuilder<ControllerFmu>,
     name: &str,
     start: &[f64],
     unit: &'static str,
     description: &str,
-    get: fn(&M, usize) -> f64,
-    set: fn(&mut M, usize, f64),
+    get: fn(&ControllerFmu, usize) -> f64,
+    set: fn(&mut ControllerFmu, usize, f64),
 ) -> Vec<u32> {
     b.input(name, start, RealAttrs::unit(unit), description, get, move |m, i, x| {
         set(m, i, x);
-        Ok(())
+        m.outputs_current = false;
     })
 }
 
@@ -225,7 +228,7 @@ impl FmuModel for ControllerFmu {
         let controller = Controller::new(params.clone()).map_err(|e| e.to_string())?;
         let mission = Mission::default();
         let reference = mission.reference(0.0);
-        let mut fmu = Self {
+        Ok(Self {
             params,
             mission,
             use_external_reference: false,
@@ -239,18 +242,15 @@ impl FmuModel for ControllerFmu {
             external_reference: reference,
             reference,
             output: ControllerOutput::default(),
-        };
-        if let Ok((r, o)) = fmu.compute() {
-            fmu.reference = r;
-            fmu.output = o;
-        }
-        Ok(fmu)
+            outputs_current: false,
+        })
     }
 
     fn initialize(&mut self, start_time_s: f64) -> Result<(), String> {
         self.mission.validate().map_err(|e| e.to_string())?;
         self.controller = Controller::new(self.params.clone()).map_err(|e| e.to_string())?;
         self.start_time_s = start_time_s;
+        self.outputs_current = false;
         self.time_s = start_time_s;
         self.refresh_outputs()
     }
@@ -260,9 +260,13 @@ impl FmuModel for ControllerFmu {
     }
 
     fn refresh_outputs(&mut self) -> Result<(), String> {
+        if self.outputs_current {
+            return Ok(());
+        }
         let (reference, output) = self.compute()?;
         self.reference = reference;
         self.output = output;
+        self.outputs_current = true;
         Ok(())
     }
 
@@ -271,6 +275,7 @@ impl FmuModel for ControllerFmu {
         self.controller
             .set_previous_rotor_cmd_rad_s(self.output.rotor_speed_cmd_rad_s);
         self.time_s = t_s + dt_s;
+        self.outputs_current = false;
         Ok(())
     }
 

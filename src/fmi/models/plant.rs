@@ -60,10 +60,7 @@ impl FmuModel for PlantFmu {
             RealAttrs::unit("rad/s"),
             "Rotor speed command wbar_i, clamped by the plant to [0, omega_max] (4); start: nominal hover",
             |m, i| m.input.rotor_speed_cmd_rad_s[i],
-            |m, i, x| {
-                m.input.rotor_speed_cmd_rad_s[i] = x;
-                Ok(())
-            },
+            |m, i, x| m.input.rotor_speed_cmd_rad_s[i] = x,
         );
         disturbance_inputs(&mut b, (|m| &m.input, |m| &mut m.input));
         b.depends(&outputs, &[]);
