@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="HexaAirship" guid="{f2bb55e2-4cb3-9d6c-ce54-b6f7342aa5a1}" description="Hexa-rotor airship with its flight controller and waypoint mission (dos Santos &amp; Cunha Jr. 2019), closed loop" author="hexa-airship developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="hexa_airship 0.1.0" generationDateAndTime="2026-12-12T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="HexaAirship" guid="{c041bf31-1b99-dc98-ac69-3253a916e5b1}" description="Hexa-rotor airship with its flight controller and waypoint mission (dos Santos &amp; Cunha Jr. 2019), closed loop" author="hexa-airship developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="hexa_airship 0.1.0" generationDateAndTime="2026-12-12T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="HexaAirship" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -106,16 +106,16 @@
     <ScalarVariable name="psi" valueReference="8" description="Yaw angle psi, 1-2-3 Euler sequence" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-3.141592653589793" max="3.141592653589793"/>
     </ScalarVariable>
-    <ScalarVariable name="q[1]" valueReference="9" description="Attitude as the body-to-ground unit quaternion (q_x, q_y, q_z, q_w); D^{B/G} = R(q)^T, component 1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="q[1]" valueReference="9" description="Attitude as the body-to-ground unit quaternion (q_x, q_y, q_z, q_w); D^{B/G} = R(q)^T; renormalised to unit length, component 1" causality="output" variability="continuous" initial="calculated">
       <Real unit="1" min="-1" max="1"/>
     </ScalarVariable>
-    <ScalarVariable name="q[2]" valueReference="10" description="Attitude as the body-to-ground unit quaternion (q_x, q_y, q_z, q_w); D^{B/G} = R(q)^T, component 2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="q[2]" valueReference="10" description="Attitude as the body-to-ground unit quaternion (q_x, q_y, q_z, q_w); D^{B/G} = R(q)^T; renormalised to unit length, component 2" causality="output" variability="continuous" initial="calculated">
       <Real unit="1" min="-1" max="1"/>
     </ScalarVariable>
-    <ScalarVariable name="q[3]" valueReference="11" description="Attitude as the body-to-ground unit quaternion (q_x, q_y, q_z, q_w); D^{B/G} = R(q)^T, component 3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="q[3]" valueReference="11" description="Attitude as the body-to-ground unit quaternion (q_x, q_y, q_z, q_w); D^{B/G} = R(q)^T; renormalised to unit length, component 3" causality="output" variability="continuous" initial="calculated">
       <Real unit="1" min="-1" max="1"/>
     </ScalarVariable>
-    <ScalarVariable name="q[4]" valueReference="12" description="Attitude as the body-to-ground unit quaternion (q_x, q_y, q_z, q_w); D^{B/G} = R(q)^T, component 4" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="q[4]" valueReference="12" description="Attitude as the body-to-ground unit quaternion (q_x, q_y, q_z, q_w); D^{B/G} = R(q)^T; renormalised to unit length, component 4" causality="output" variability="continuous" initial="calculated">
       <Real unit="1" min="-1" max="1"/>
     </ScalarVariable>
     <ScalarVariable name="Omega[1]" valueReference="13" description="Body rate Omega of S_B relative to S_G, in S_B, component 1" causality="output" variability="continuous" initial="calculated">

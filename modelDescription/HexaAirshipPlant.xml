@@ -1,5 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="HexaAirshipPlant" guid="{25fe979a-c84c-362f-951b-8de0d329b49c}" description="Hexa-rotor airship plant (dos Santos &amp; Cunha Jr. 2019): rigid body with rotor dynamics, aerostatics and oblate-spheroid added mass" author="hexa-airship developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="hexa_airship 0.1.0" generationDateAndTime="2026-12-12T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="HexaAirshipPlant" guid="{205d5ca7-6e9f-825c-fbb5-0bc64e9e2e51}" description="Hexa-rotor airship plant (dos Santos &amp; Cunha Jr. 2019): rigid body with rotor dynamics, aerostatics and oblate-spheroid added mass" author="hexa-airship developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="hexa_airship 0.1.0" generationDateAndTime="2026-12-12T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+  <ModelExchange modelIdentifier="HexaAirshipPlant" needsExecutionTool="false" completedIntegratorStepNotNeeded="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <CoSimulation modelIdentifier="HexaAirshipPlant" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -25,9 +26,15 @@
       <BaseUnit s="-1" rad="1"/>
       <DisplayUnit name="rpm" factor="9.549296585513721" offset="0"/>
     </Unit>
+    <Unit name="rad/s2">
+      <BaseUnit s="-2" rad="1"/>
+    </Unit>
     <Unit name="s">
       <BaseUnit s="1"/>
       <DisplayUnit name="ms" factor="1000" offset="0"/>
+    </Unit>
+    <Unit name="1/s">
+      <BaseUnit s="-1"/>
     </Unit>
     <Unit name="kg">
       <BaseUnit kg="1"/>
@@ -100,16 +107,16 @@
     <ScalarVariable name="psi" valueReference="8" description="Yaw angle psi, 1-2-3 Euler sequence" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg" min="-3.141592653589793" max="3.141592653589793"/>
     </ScalarVariable>
-    <ScalarVariable name="q[1]" valueReference="9" description="Attitude as the body-to-ground unit quaternion (q_x, q_y, q_z, q_w); D^{B/G} = R(q)^T, component 1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="q[1]" valueReference="9" description="Attitude as the body-to-ground unit quaternion (q_x, q_y, q_z, q_w); D^{B/G} = R(q)^T; renormalised to unit length, component 1" causality="output" variability="continuous" initial="calculated">
       <Real unit="1" min="-1" max="1"/>
     </ScalarVariable>
-    <ScalarVariable name="q[2]" valueReference="10" description="Attitude as the body-to-ground unit quaternion (q_x, q_y, q_z, q_w); D^{B/G} = R(q)^T, component 2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="q[2]" valueReference="10" description="Attitude as the body-to-ground unit quaternion (q_x, q_y, q_z, q_w); D^{B/G} = R(q)^T; renormalised to unit length, component 2" causality="output" variability="continuous" initial="calculated">
       <Real unit="1" min="-1" max="1"/>
     </ScalarVariable>
-    <ScalarVariable name="q[3]" valueReference="11" description="Attitude as the body-to-ground unit quaternion (q_x, q_y, q_z, q_w); D^{B/G} = R(q)^T, component 3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="q[3]" valueReference="11" description="Attitude as the body-to-ground unit quaternion (q_x, q_y, q_z, q_w); D^{B/G} = R(q)^T; renormalised to unit length, component 3" causality="output" variability="continuous" initial="calculated">
       <Real unit="1" min="-1" max="1"/>
     </ScalarVariable>
-    <ScalarVariable name="q[4]" valueReference="12" description="Attitude as the body-to-ground unit quaternion (q_x, q_y, q_z, q_w); D^{B/G} = R(q)^T, component 4" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="q[4]" valueReference="12" description="Attitude as the body-to-ground unit quaternion (q_x, q_y, q_z, q_w); D^{B/G} = R(q)^T; renormalised to unit length, component 4" causality="output" variability="continuous" initial="calculated">
       <Real unit="1" min="-1" max="1"/>
     </ScalarVariable>
     <ScalarVariable name="Omega[1]" valueReference="13" description="Body rate Omega of S_B relative to S_G, in S_B, component 1" causality="output" variability="continuous" initial="calculated">
@@ -262,36 +269,126 @@
     <ScalarVariable name="h" valueReference="62" description="Largest RK4 step inside a communication step (equal substeps of at most h)" causality="parameter" variability="fixed">
       <Real unit="s" displayUnit="ms" start="0.001" min="0.00001" max="0.01"/>
     </ScalarVariable>
+    <ScalarVariable name="q_state[1]" valueReference="63" description="Attitude quaternion (q_x, q_y, q_z, q_w) as integrated: the model-exchange state, not renormalised (its norm stays 1 under a correct integration), component 1" causality="local" variability="continuous" initial="calculated">
+      <Real unit="1" min="-1.1" max="1.1"/>
+    </ScalarVariable>
+    <ScalarVariable name="q_state[2]" valueReference="64" description="Attitude quaternion (q_x, q_y, q_z, q_w) as integrated: the model-exchange state, not renormalised (its norm stays 1 under a correct integration), component 2" causality="local" variability="continuous" initial="calculated">
+      <Real unit="1" min="-1.1" max="1.1"/>
+    </ScalarVariable>
+    <ScalarVariable name="q_state[3]" valueReference="65" description="Attitude quaternion (q_x, q_y, q_z, q_w) as integrated: the model-exchange state, not renormalised (its norm stays 1 under a correct integration), component 3" causality="local" variability="continuous" initial="calculated">
+      <Real unit="1" min="-1.1" max="1.1"/>
+    </ScalarVariable>
+    <ScalarVariable name="q_state[4]" valueReference="66" description="Attitude quaternion (q_x, q_y, q_z, q_w) as integrated: the model-exchange state, not renormalised (its norm stays 1 under a correct integration), component 4" causality="local" variability="continuous" initial="calculated">
+      <Real unit="1" min="-1.1" max="1.1"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(r[1])" valueReference="67" description="Rate of the position r (13)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s" derivative="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(r[2])" valueReference="68" description="Rate of the position r (13)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s" derivative="2"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(r[3])" valueReference="69" description="Rate of the position r (13)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s" derivative="3"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(v[1])" valueReference="70" description="Acceleration dv/dt in S_G (13), (20)-(21)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s2" derivative="4"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(v[2])" valueReference="71" description="Acceleration dv/dt in S_G (13), (20)-(21)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s2" derivative="5"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(v[3])" valueReference="72" description="Acceleration dv/dt in S_G (13), (20)-(21)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s2" derivative="6"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(q_state[1])" valueReference="73" description="Quaternion rate 1/2 q (0, Omega) (10)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="1/s" derivative="64"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(q_state[2])" valueReference="74" description="Quaternion rate 1/2 q (0, Omega) (10)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="1/s" derivative="65"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(q_state[3])" valueReference="75" description="Quaternion rate 1/2 q (0, Omega) (10)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="1/s" derivative="66"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(q_state[4])" valueReference="76" description="Quaternion rate 1/2 q (0, Omega) (10)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="1/s" derivative="67"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(Omega[1])" valueReference="77" description="Angular acceleration dOmega/dt in S_B (17), (20)-(21)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" derivative="14"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(Omega[2])" valueReference="78" description="Angular acceleration dOmega/dt in S_B (17), (20)-(21)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" derivative="15"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(Omega[3])" valueReference="79" description="Angular acceleration dOmega/dt in S_B (17), (20)-(21)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" derivative="16"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(omega[1])" valueReference="80" description="Rotor acceleration (4)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" derivative="17"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(omega[2])" valueReference="81" description="Rotor acceleration (4)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" derivative="18"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(omega[3])" valueReference="82" description="Rotor acceleration (4)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" derivative="19"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(omega[4])" valueReference="83" description="Rotor acceleration (4)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" derivative="20"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(omega[5])" valueReference="84" description="Rotor acceleration (4)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" derivative="21"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(omega[6])" valueReference="85" description="Rotor acceleration (4)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" derivative="22"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="1" dependencies=""/>
-      <Unknown index="2" dependencies=""/>
-      <Unknown index="3" dependencies=""/>
-      <Unknown index="4" dependencies=""/>
-      <Unknown index="5" dependencies=""/>
-      <Unknown index="6" dependencies=""/>
-      <Unknown index="7" dependencies=""/>
-      <Unknown index="8" dependencies=""/>
-      <Unknown index="9" dependencies=""/>
-      <Unknown index="10" dependencies=""/>
-      <Unknown index="11" dependencies=""/>
-      <Unknown index="12" dependencies=""/>
-      <Unknown index="13" dependencies=""/>
-      <Unknown index="14" dependencies=""/>
-      <Unknown index="15" dependencies=""/>
-      <Unknown index="16" dependencies=""/>
-      <Unknown index="17" dependencies=""/>
-      <Unknown index="18" dependencies=""/>
-      <Unknown index="19" dependencies=""/>
-      <Unknown index="20" dependencies=""/>
-      <Unknown index="21" dependencies=""/>
-      <Unknown index="22" dependencies=""/>
+      <Unknown index="1" dependencies="1"/>
+      <Unknown index="2" dependencies="2"/>
+      <Unknown index="3" dependencies="3"/>
+      <Unknown index="4" dependencies="4"/>
+      <Unknown index="5" dependencies="5"/>
+      <Unknown index="6" dependencies="6"/>
+      <Unknown index="7" dependencies="64 65 66 67"/>
+      <Unknown index="8" dependencies="64 65 66 67"/>
+      <Unknown index="9" dependencies="64 65 66 67"/>
+      <Unknown index="10" dependencies="64 65 66 67"/>
+      <Unknown index="11" dependencies="64 65 66 67"/>
+      <Unknown index="12" dependencies="64 65 66 67"/>
+      <Unknown index="13" dependencies="64 65 66 67"/>
+      <Unknown index="14" dependencies="14"/>
+      <Unknown index="15" dependencies="15"/>
+      <Unknown index="16" dependencies="16"/>
+      <Unknown index="17" dependencies="17"/>
+      <Unknown index="18" dependencies="18"/>
+      <Unknown index="19" dependencies="19"/>
+      <Unknown index="20" dependencies="20"/>
+      <Unknown index="21" dependencies="21"/>
+      <Unknown index="22" dependencies="22"/>
       <Unknown index="23" dependencies=""/>
       <Unknown index="24" dependencies=""/>
       <Unknown index="25" dependencies=""/>
       <Unknown index="26" dependencies=""/>
     </Outputs>
+    <Derivatives>
+      <Unknown index="68" dependencies="4"/>
+      <Unknown index="69" dependencies="5"/>
+      <Unknown index="70" dependencies="6"/>
+      <Unknown index="71" dependencies="4 5 6 14 15 16 17 18 19 20 21 22 33 34 35 36 37 64 65 66 67"/>
+      <Unknown index="72" dependencies="4 5 6 14 15 16 17 18 19 20 21 22 33 34 35 36 37 64 65 66 67"/>
+      <Unknown index="73" dependencies="4 5 6 14 15 16 17 18 19 20 21 22 33 34 35 36 37 64 65 66 67"/>
+      <Unknown index="74" dependencies="14 15 16 65 66 67"/>
+      <Unknown index="75" dependencies="14 15 16 64 66 67"/>
+      <Unknown index="76" dependencies="14 15 16 64 65 67"/>
+      <Unknown index="77" dependencies="14 15 16 64 65 66"/>
+      <Unknown index="78" dependencies="4 5 6 14 15 16 17 18 19 20 21 22 33 34 35 36 64 65 66 67"/>
+      <Unknown index="79" dependencies="4 5 6 14 15 16 17 18 19 20 21 22 33 34 35 37 64 65 66 67"/>
+      <Unknown index="80" dependencies="14 15 17 18 19 20 21 22 27 28 29 30 31 32 38"/>
+      <Unknown index="81" dependencies="17 27"/>
+      <Unknown index="82" dependencies="18 28"/>
+      <Unknown index="83" dependencies="19 29"/>
+      <Unknown index="84" dependencies="20 30"/>
+      <Unknown index="85" dependencies="21 31"/>
+      <Unknown index="86" dependencies="22 32"/>
+    </Derivatives>
     <InitialUnknowns>
       <Unknown index="1" dependencies="59"/>
       <Unknown index="2" dependencies="60"/>
@@ -319,6 +416,29 @@
       <Unknown index="24" dependencies="39 40 57"/>
       <Unknown index="25" dependencies="39 40 58"/>
       <Unknown index="26" dependencies="39 40 41 47 55 56 57 58"/>
+      <Unknown index="64" dependencies=""/>
+      <Unknown index="65" dependencies=""/>
+      <Unknown index="66" dependencies="62"/>
+      <Unknown index="67" dependencies="62"/>
+      <Unknown index="68"/>
+      <Unknown index="69"/>
+      <Unknown index="70"/>
+      <Unknown index="71"/>
+      <Unknown index="72"/>
+      <Unknown index="73"/>
+      <Unknown index="74"/>
+      <Unknown index="75"/>
+      <Unknown index="76"/>
+      <Unknown index="77"/>
+      <Unknown index="78"/>
+      <Unknown index="79"/>
+      <Unknown index="80"/>
+      <Unknown index="81"/>
+      <Unknown index="82"/>
+      <Unknown index="83"/>
+      <Unknown index="84"/>
+      <Unknown index="85"/>
+      <Unknown index="86"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -1,26 +1,39 @@
 //! The variable tables are the single source of truth: the committed
 //! `modelDescription/` files must equal what the code generates, and every
-//! table must be consistent with FMI 2.0's rules and with the model itself.
+//! table must be consistent with the FMI rules and with the model itself.
 
 use hexa_airship::fmi::core::{Causality, Kind, Model, Variability, units};
 use hexa_airship::fmi::fmi2::Fmi2Description;
-use hexa_airship::fmi::{ClosedLoopFmu, ControllerFmu, PlantFmu, model_documents};
+use hexa_airship::fmi::fmi3::{Fmi3Description, time_value_reference};
+use hexa_airship::fmi::{ClosedLoopFmu, ControllerFmu, PlantFmu, model_documents, ssp};
 use std::collections::HashSet;
 use std::path::Path;
+
+fn assert_committed(relative: &str, generated: &str) {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("modelDescription")
+        .join(relative);
+    let committed = std::fs::read_to_string(&path).unwrap_or_default();
+    assert!(
+        committed == generated,
+        "{} is out of date: run `make descriptions` and commit the result",
+        path.display()
+    );
+}
 
 #[test]
 fn committed_model_descriptions_are_up_to_date() {
     for doc in model_documents().unwrap() {
-        let path = Path::new(env!("CARGO_MANIFEST_DIR"))
-            .join("modelDescription")
-            .join(format!("{}.xml", doc.identifier));
-        let committed = std::fs::read_to_string(&path).unwrap_or_default();
-        assert!(
-            committed == doc.fmi2_xml,
-            "{} is out of date: run `make descriptions` and commit the result",
-            path.display()
-        );
+        assert_committed(&format!("{}.xml", doc.identifier), &doc.fmi2_xml);
+        assert_committed(&format!("fmi3/{}.xml", doc.identifier), &doc.fmi3_xml);
     }
+}
+
+#[test]
+fn committed_system_structure_is_up_to_date() {
+    let documents = ssp::documents().unwrap();
+    assert_committed(&format!("{}.ssd", ssp::SYSTEM_NAME), &documents.ssd);
+    assert_committed("ambient.ssv", &documents.ssv);
 }
 
 #[test]
@@ -75,12 +88,20 @@ fn check_table<M: Model>() {
         }
         if v.causality == Causality::Output {
             assert_eq!(v.variability, Variability::Continuous, "{name}");
-        } else {
-            assert!(scalar.depends_on.is_empty(), "{name}: only outputs have dependencies");
+        } else if scalar.derivative_of.is_none() {
+            assert!(
+                scalar.depends_on.is_empty(),
+                "{name}: only outputs and state derivatives have dependencies"
+            );
         }
+        let states: HashSet<u32> = table.continuous_states().iter().map(|p| p.state).collect();
         for &d in &scalar.depends_on {
-            let (_, input) = table.scalar(d).unwrap();
-            assert_eq!(input.causality, Causality::Input, "{name}: depends on a non-input");
+            let (_, known) = table.scalar(d).unwrap();
+            assert!(
+                known.causality == Causality::Input || states.contains(&d),
+                "{name}: depends on {}, neither an input nor a continuous state",
+                table.scalar_name(d).unwrap()
+            );
         }
     }
     for required in ["r[1]", "r[3]", "omega_cmd[6]"] {
@@ -100,6 +121,38 @@ fn check_table<M: Model>() {
     }
     assert_eq!(scalar_variables, table.scalars().len());
     assert!(description.xml.contains(&format!("guid=\"{}\"", description.guid)));
+    // The FMI 3.0 description lists the same scalars under the same value
+    // references, and time, the independent variable, after them.
+    let fmi3 = Fmi3Description::of::<M>(&table).unwrap();
+    let mut reader = quick_xml::Reader::from_str(&fmi3.xml);
+    let mut value_references = Vec::new();
+    loop {
+        match reader.read_event() {
+            Ok(quick_xml::events::Event::Eof) => break,
+            Ok(quick_xml::events::Event::Start(e) | quick_xml::events::Event::Empty(e))
+                if matches!(e.name().as_ref(), b"Float64" | b"Boolean" | b"String") =>
+            {
+                let attribute = |key: &[u8]| {
+                    e.try_get_attribute(key)
+                        .unwrap()
+                        .map(|a| String::from_utf8(a.value.into_owned()).unwrap())
+                };
+                let vr: u32 = attribute(b"valueReference").unwrap().parse().unwrap();
+                let name = attribute(b"name").unwrap();
+                let expected = table.scalar_name(vr).unwrap_or_else(|| "time".into());
+                assert_eq!(name, expected, "{}: FMI 3.0 value reference {vr}", M::IDENTIFIER);
+                value_references.push(vr);
+            }
+            Ok(_) => {}
+            Err(e) => panic!("{}: malformed FMI 3.0 XML: {e}", M::IDENTIFIER),
+        }
+    }
+    let time = time_value_reference(&table);
+    assert_eq!(value_references.len(), table.scalars().len() + 1);
+    assert!(value_references.contains(&time));
+    assert!(fmi3.xml.contains(&format!("instantiationToken=\"{}\"", fmi3.token)));
+    assert!(fmi3.xml.contains("causality=\"independent\""));
+    assert_ne!(fmi3.token, description.guid);
 }
 
 #[test]
@@ -142,5 +195,15 @@ fn the_guid_is_the_hash_of_the_rendered_description() {
         assert_eq!(guid_of(&unstamped), stamped, "{}", doc.identifier);
         // Any change of the text, e.g. one unit, gives another GUID.
         assert_ne!(guid_of(&unstamped.replacen("unit=\"m\"", "unit=\"s\"", 1)), stamped);
+        // The same for the FMI 3.0 instantiation token.
+        let start = doc.fmi3_xml.find("instantiationToken=\"").unwrap() + 20;
+        let end = start + doc.fmi3_xml[start..].find('"').unwrap();
+        let stamped = &doc.fmi3_xml[start..end];
+        assert_eq!(
+            guid_of(&doc.fmi3_xml.replace(stamped, GUID_PLACEHOLDER)),
+            stamped,
+            "{}",
+            doc.identifier
+        );
     }
 }

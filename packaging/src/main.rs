@@ -1,13 +1,18 @@
 //! Packaging: `hexa_airship_packaging write-descriptions DIR` writes every
-//! `modelDescription.xml` as `DIR/<modelIdentifier>.xml` and the
-//! plant-controller connections as `DIR/connections.json`;
+//! FMI 2.0 `modelDescription.xml` as `DIR/<modelIdentifier>.xml`, every FMI
+//! 3.0 one as `DIR/fmi3/<modelIdentifier>.xml`, the plant-controller
+//! connections as `DIR/connections.json` and the SSP's `DIR/HexaAirship.ssd`
+//! and `DIR/ambient.ssv`;
 //! `hexa_airship_packaging fmus LIBRARY OUTDIR` builds
-//! `OUTDIR/<modelIdentifier>.fmu` with `binaries/linux64/<modelIdentifier>.so`
-//! (a copy of LIBRARY), `modelDescription.xml`, `documentation/index.html` and
-//! `documentation/model.md`.
+//! `OUTDIR/<modelIdentifier>.fmu` (FMI 2.0, `binaries/linux64/`),
+//! `OUTDIR/fmi3/<modelIdentifier>.fmu` (FMI 3.0, `binaries/x86_64-linux/`),
+//! each with a copy of LIBRARY named `<modelIdentifier>.so`,
+//! `modelDescription.xml`, `documentation/index.html` and
+//! `documentation/model.md`, and `OUTDIR/HexaAirship.ssp` (the SSD, the two
+//! FMI 2.0 FMUs of the pair and the parameter set).
 
 use hexa_airship::fmi::models::connections;
-use hexa_airship::fmi::{ModelDocument, model_documents};
+use hexa_airship::fmi::{ModelDocument, model_documents, ssp};
 use std::io::Write;
 use std::path::Path;
 use std::process::ExitCode;
@@ -45,7 +50,30 @@ fn variables_html(rows: &[[String; 6]]) -> String {
     )
 }
 
-fn index_html(doc: &ModelDocument) -> String {
+/// Which FMI version an archive is for.
+#[derive(Clone, Copy)]
+enum Version {
+    Fmi2,
+    Fmi3,
+}
+
+impl Version {
+    fn name(self) -> &'static str {
+        match self {
+            Version::Fmi2 => "2.0",
+            Version::Fmi3 => "3.0",
+        }
+    }
+    /// The platform folder under `binaries/`.
+    fn platform(self) -> &'static str {
+        match self {
+            Version::Fmi2 => "linux64",
+            Version::Fmi3 => "x86_64-linux",
+        }
+    }
+}
+
+fn index_html(doc: &ModelDocument, version: Version) -> String {
     let id = doc.identifier;
     // The plant's ambient where the model has it, else the controller's assumed one.
     let has = |name: &str| doc.variables.iter().any(|v| v[0] == name);
@@ -54,62 +82,118 @@ fn index_html(doc: &ModelDocument) -> String {
     } else {
         "{'T_nom': 288.15, 'p_nom': 95000.0}"
     };
+    let interfaces = if doc.model_exchange {
+        "co-simulation and model-exchange"
+    } else {
+        "co-simulation"
+    };
     let example =
         format!("from fmpy import simulate_fmu\nresult = simulate_fmu('{id}.fmu', start_values={start_values})");
     format!(
         "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>{id}</title></head><body>\n<h1>{id}</h1>\n\
-         <p>FMI 2.0 co-simulation FMU of the hexa-rotor airship of dos Santos &amp; Cunha Jr., \"Flight control of a hexa-rotor airship: \
+         <p>FMI {} {interfaces} FMU of the hexa-rotor airship of dos Santos &amp; Cunha Jr., \"Flight control of a hexa-rotor airship: \
          Uncertainty quantification for a range of temperature and pressure conditions\", ISA Transactions (2019). Equation numbers are the paper's. \
          SI units; angles in rad; ground frame z up.</p>\n<h2>Equations</h2>\n{}\n<p>The whole model, with every parameter and convention, is in <a href=\"model.md\">model.md</a> beside this page.</p>\n<h2>Example</h2>\n<pre>{}</pre>\n<h2>Variables</h2>\n{}\n</body></html>\n",
+        version.name(),
         doc.equations_html,
         escape(&example),
         variables_html(&doc.variables)
     )
 }
 
-fn write_descriptions(dir: &Path) -> Result<(), String> {
-    std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
-    for doc in model_documents()? {
-        let path = dir.join(format!("{}.xml", doc.identifier));
-        std::fs::write(&path, &doc.fmi2_xml).map_err(|e| format!("{}: {e}", path.display()))?;
-        println!("wrote {}", path.display());
+fn write(path: &Path, text: &str) -> Result<(), String> {
+    if let Some(dir) = path.parent() {
+        std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
     }
+    std::fs::write(path, text).map_err(|e| format!("{}: {e}", path.display()))?;
+    println!("wrote {}", path.display());
+    Ok(())
+}
+
+fn write_descriptions(dir: &Path) -> Result<(), String> {
+    for doc in model_documents()? {
+        write(&dir.join(format!("{}.xml", doc.identifier)), &doc.fmi2_xml)?;
+        write(&dir.join("fmi3").join(format!("{}.xml", doc.identifier)), &doc.fmi3_xml)?;
+    }
+    let ssp = ssp::documents()?;
+    write(&dir.join(format!("{}.ssd", ssp::SYSTEM_NAME)), &ssp.ssd)?;
+    write(&dir.join("ambient.ssv"), &ssp.ssv)?;
     write_connections(dir)
 }
 
 /// `DIR/connections.json`: the plant-controller connections.
 fn write_connections(dir: &Path) -> Result<(), String> {
-    let path = dir.join("connections.json");
-    std::fs::write(&path, connections::document_json()?).map_err(|e| format!("{}: {e}", path.display()))?;
+    write(&dir.join("connections.json"), &connections::document_json()?)
+}
+
+/// A zip archive of `entries` (name, bytes) at `path`.
+fn archive(path: &Path, entries: &[(String, &[u8])]) -> Result<(), String> {
+    if let Some(dir) = path.parent() {
+        std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
+    }
+    let file = std::fs::File::create(path).map_err(|e| format!("{}: {e}", path.display()))?;
+    let mut zip = zip::ZipWriter::new(file);
+    let options = SimpleFileOptions::default().compression_method(zip::CompressionMethod::Deflated);
+    for (name, data) in entries {
+        zip.start_file(name.as_str(), options)
+            .map_err(|e| format!("{}: {e}", path.display()))?;
+        zip.write_all(data).map_err(|e| format!("{}: {e}", path.display()))?;
+    }
+    zip.finish().map_err(|e| format!("{}: {e}", path.display()))?;
     println!("wrote {}", path.display());
     Ok(())
 }
 
-fn build_fmus(library: &Path, out: &Path) -> Result<(), String> {
-    let binary = std::fs::read(library).map_err(|e| format!("{}: {e} (build the cdylib first)", library.display()))?;
-    std::fs::create_dir_all(out).map_err(|e| format!("{}: {e}", out.display()))?;
-    for doc in model_documents()? {
-        let id = doc.identifier;
-        let path = out.join(format!("{id}.fmu"));
-        let file = std::fs::File::create(&path).map_err(|e| format!("{}: {e}", path.display()))?;
-        let mut zip = zip::ZipWriter::new(file);
-        let options = SimpleFileOptions::default().compression_method(zip::CompressionMethod::Deflated);
-        let documentation = index_html(&doc);
-        let entries: [(String, &[u8]); 4] = [
-            ("modelDescription.xml".into(), doc.fmi2_xml.as_bytes()),
-            (format!("binaries/linux64/{id}.so"), &binary),
+/// The `.fmu` of one model for one FMI version, as bytes in memory and on disk.
+fn fmu(doc: &ModelDocument, version: Version, binary: &[u8], path: &Path) -> Result<(), String> {
+    let id = doc.identifier;
+    let xml = match version {
+        Version::Fmi2 => &doc.fmi2_xml,
+        Version::Fmi3 => &doc.fmi3_xml,
+    };
+    let documentation = index_html(doc, version);
+    archive(
+        path,
+        &[
+            ("modelDescription.xml".into(), xml.as_bytes()),
+            (format!("binaries/{}/{id}.so", version.platform()), binary),
             ("documentation/index.html".into(), documentation.as_bytes()),
             ("documentation/model.md".into(), MODEL_DOCUMENT.as_bytes()),
-        ];
-        for (name, data) in entries {
-            zip.start_file(name.as_str(), options)
-                .map_err(|e| format!("{}: {e}", path.display()))?;
-            zip.write_all(data).map_err(|e| format!("{}: {e}", path.display()))?;
-        }
-        zip.finish().map_err(|e| format!("{}: {e}", path.display()))?;
-        println!("wrote {}", path.display());
+        ],
+    )
+}
+
+/// `HexaAirship.ssp`: the SSD, the FMI 2.0 FMUs of the pair (already written
+/// to `out`) and the parameter set.
+fn ssp_archive(out: &Path) -> Result<(), String> {
+    let documents = ssp::documents()?;
+    let mut entries: Vec<(String, Vec<u8>)> = vec![
+        ("SystemStructure.ssd".into(), documents.ssd.into_bytes()),
+        (ssp::PARAMETER_SET_SOURCE.into(), documents.ssv.into_bytes()),
+    ];
+    for model in connections::models() {
+        let path = out.join(format!("{model}.fmu"));
+        let bytes = std::fs::read(&path).map_err(|e| format!("{}: {e}", path.display()))?;
+        entries.push((ssp::fmu_source(model), bytes));
     }
-    write_connections(out)
+    let borrowed: Vec<(String, &[u8])> = entries.iter().map(|(n, b)| (n.clone(), b.as_slice())).collect();
+    archive(&out.join(format!("{}.ssp", ssp::SYSTEM_NAME)), &borrowed)
+}
+
+fn build_fmus(library: &Path, out: &Path) -> Result<(), String> {
+    let binary = std::fs::read(library).map_err(|e| format!("{}: {e} (build the cdylib first)", library.display()))?;
+    for doc in model_documents()? {
+        let id = doc.identifier;
+        fmu(&doc, Version::Fmi2, &binary, &out.join(format!("{id}.fmu")))?;
+        fmu(
+            &doc,
+            Version::Fmi3,
+            &binary,
+            &out.join("fmi3").join(format!("{id}.fmu")),
+        )?;
+    }
+    write_connections(out)?;
+    ssp_archive(out)
 }
 
 fn main() -> ExitCode {

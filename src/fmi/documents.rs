@@ -1,8 +1,9 @@
-//! What packaging writes for each model: its model description(s) and the
-//! rows of its variables table for `documentation/index.html`.
+//! What packaging writes for each model: its model descriptions (FMI 2.0
+//! and 3.0) and the rows of its variables table for `documentation/index.html`.
 
 use super::core::{CoSimulation, Kind};
 use super::fmi2::Fmi2Description;
+use super::fmi3::Fmi3Description;
 use super::models::registry::{Visitor, for_each_model};
 
 /// One model's files.
@@ -13,6 +14,10 @@ pub struct ModelDocument {
     pub description: &'static str,
     /// The FMI 2.0 `modelDescription.xml`.
     pub fmi2_xml: String,
+    /// The FMI 3.0 `modelDescription.xml`.
+    pub fmi3_xml: String,
+    /// True if the model also offers model exchange (it has continuous states).
+    pub model_exchange: bool,
     /// Equations and notes (HTML fragment).
     pub equations_html: &'static str,
     /// Per scalar: name, causality, variability, unit, start, description.
@@ -29,6 +34,10 @@ impl Visitor for Documents {
             Err(e) => return self.0 = Err(format!("{}: {e}", M::IDENTIFIER)),
         };
         let fmi2 = match Fmi2Description::of::<M>(&table) {
+            Ok(d) => d,
+            Err(e) => return self.0 = Err(format!("{}: {e}", M::IDENTIFIER)),
+        };
+        let fmi3 = match Fmi3Description::of::<M>(&table) {
             Ok(d) => d,
             Err(e) => return self.0 = Err(format!("{}: {e}", M::IDENTIFIER)),
         };
@@ -59,6 +68,8 @@ impl Visitor for Documents {
             identifier: M::IDENTIFIER,
             description: M::DESCRIPTION,
             fmi2_xml: fmi2.xml,
+            fmi3_xml: fmi3.xml,
+            model_exchange: !table.continuous_states().is_empty(),
             equations_html: M::documentation_html(),
             variables,
         });

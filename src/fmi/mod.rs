@@ -22,7 +22,9 @@
 pub mod core;
 pub mod documents;
 pub mod fmi2;
+pub mod fmi3;
 pub mod models;
+pub mod ssp;
 
 pub use documents::{ModelDocument, model_documents};
 pub use models::{ClosedLoopFmu, ControllerFmu, PlantFmu};

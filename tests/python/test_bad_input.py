@@ -191,7 +191,7 @@ def test_wrong_guid_and_model_exchange_are_refused() -> None:
     with pytest.raises(Exception, match="Failed to instantiate"):
         fmu.instantiate()
     assert any("matches none" in m for m in fmu.errors())
-    other = Fmu(PLANT)
+    other = Fmu(CONTROLLER)  # the plant offers model exchange too
     instantiate = other.slave.dll.fmi2Instantiate
     instantiate.argtypes = [c_char_p, c_int, c_char_p, c_char_p, c_void_p, c_int, c_int]
     instantiate.restype = c_void_p

@@ -53,8 +53,8 @@ def test_plant_variables_units_and_causality() -> None:
     units = {u.name: u for u in md.unitDefinitions}
     degc = next(d for d in units["K"].displayUnits if d.name == "degC")
     assert (degc.factor, degc.offset) == (1.0, -273.15)
-    # Plant outputs do not depend directly on its inputs (no feedthrough).
-    assert all(not u.dependencies for u in md.outputs)
+    # Plant outputs do not depend directly on its inputs (no feedthrough); they depend on its states only.
+    assert all(d.causality != "input" for u in md.outputs for d in u.dependencies)
     assert md.defaultExperiment is not None
 
 

@@ -3,6 +3,7 @@
 //! opaque pointer it gives the master. Every method takes the name of the FMI
 //! function being served, so that messages name it in the master's terms.
 
+use super::exchange::ExchangeInstance;
 use super::logging::Logger;
 use super::model::CoSimulation;
 use super::session::{ModelState, Session, Snapshot};
@@ -41,6 +42,10 @@ pub trait Instance: Send {
     fn set_state(&mut self, state: &(dyn Any + Send)) -> bool;
     fn serialize_state(&self, state: &(dyn Any + Send)) -> Result<Vec<u8>, String>;
     fn deserialize_state(&self, bytes: &[u8]) -> Result<StateHandle, String>;
+    /// The model-exchange calls, if the model has continuous states.
+    fn model_exchange(&mut self) -> Option<&mut dyn ExchangeInstance> {
+        None
+    }
 }
 
 impl<M: CoSimulation> Instance for Session<M> {
@@ -126,5 +131,8 @@ impl<M: CoSimulation> Instance for Session<M> {
     }
     fn deserialize_state(&self, bytes: &[u8]) -> Result<StateHandle, String> {
         self.deserialize(bytes).map(|s| Box::new(s) as StateHandle)
+    }
+    fn model_exchange(&mut self) -> Option<&mut dyn ExchangeInstance> {
+        M::exchange_view(self)
     }
 }

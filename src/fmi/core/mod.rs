@@ -3,6 +3,7 @@
 //! and content hashes. No C types and no FMI version live here; the bindings
 //! ([`super::fmi2`]) map their entry points onto it.
 
+mod exchange;
 mod fmu_state;
 pub mod hash;
 mod instance;
@@ -13,6 +14,7 @@ mod status;
 mod table;
 pub mod units;
 
+pub use exchange::{EventUpdate, ExchangeInstance, StepEvents};
 pub use instance::{Instance, StateHandle};
 pub use logging::{Category, LogSink, Logger};
 pub use model::{CoSimulation, DefaultExperiment, Model, ModelExchange, StepError};
@@ -20,5 +22,5 @@ pub use session::{ModelState, Session, Snapshot};
 pub use status::{Outcome, Status};
 pub use table::{
     Causality, GetBool, GetReal, GetString, Initial, Kind, RealAttrs, Refs, Scalar, SetBool, SetReal, SetString,
-    TableBuilder, Variability, Variable, VariableTable,
+    StatePair, TableBuilder, Variability, Variable, VariableTable,
 };

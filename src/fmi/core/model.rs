@@ -4,6 +4,8 @@
 //! states, [`ModelExchange`] (states and their derivatives for the master's
 //! own integrator). A model never sees the FMI version.
 
+use super::exchange::ExchangeInstance;
+use super::session::Session;
 use super::status::Outcome;
 use super::table::VariableTable;
 use serde::{Serialize, de::DeserializeOwned};
@@ -56,6 +58,13 @@ pub trait Model: Clone + Send + Serialize + DeserializeOwned + 'static {
     }
     /// Equations and notes for `documentation/index.html` (HTML fragment).
     fn documentation_html() -> &'static str;
+    /// The model-exchange face of a session of this model: `None` for a
+    /// co-simulation-only model; a model that implements [`ModelExchange`]
+    /// returns `Some(session)`.
+    fn exchange_view(session: &mut Session<Self>) -> Option<&mut dyn ExchangeInstance> {
+        let _ = session;
+        None
+    }
 }
 
 /// A model that a master steps (co-simulation).
@@ -79,4 +88,11 @@ pub trait ModelExchange: Model {
     fn nominals(&self, nominal: &mut [f64]);
     /// Sets the model's time, s.
     fn set_time(&mut self, t_s: f64);
+    /// `Err` says why the current states lie outside the domain in which
+    /// the model holds (e.g. a quaternion whose norm drifted): the
+    /// evaluation is discarded so that the master's integrator retries with
+    /// a smaller step.
+    fn check_continuous_states(&self) -> Result<(), String> {
+        Ok(())
+    }
 }

@@ -133,6 +133,26 @@ impl<M: Model> Session<M> {
         self.time_s
     }
 
+    // Model exchange (core::exchange) drives the session through these.
+
+    /// The model, to set its continuous states or time.
+    pub(super) fn model_mut(&mut self) -> &mut M {
+        &mut self.model
+    }
+    /// Moves to `state` (the model-exchange modes).
+    pub(super) fn enter_state(&mut self, state: ModelState) {
+        self.state = state;
+    }
+    /// Sets the clock, s.
+    pub(super) fn set_time_s(&mut self, time_s: f64) {
+        self.time_s = time_s;
+    }
+    /// Brings the model up to date before it is evaluated (re-initializes
+    /// after parameter changes in initialization mode); see `refresh`.
+    pub(super) fn bring_up_to_date(&mut self, function: &str) -> Result<Status, Status> {
+        self.refresh(function)
+    }
+
     /// Logs `message` as an error and enters the error state.
     pub fn fail(&mut self, message: &str) -> Status {
         self.logger.log(Status::Error, Category::Error, message);

@@ -238,6 +238,23 @@ pub struct Scalar {
     /// For outputs: the knowns it depends on at initialization; `None`
     /// means all of them (FMI's default).
     pub initial_depends_on: Option<Vec<u32>>,
+    /// For a state derivative: the value reference of its continuous state
+    /// (FMI's `derivative` attribute). Its [`Scalar::depends_on`] lists the
+    /// states and inputs it depends on (ModelStructure `Derivatives`).
+    pub derivative_of: Option<u32>,
+    /// True if the value also depends directly on time, the independent
+    /// variable (e.g. a mission reference); FMI 3.0 lists `time` among its
+    /// dependencies.
+    pub depends_on_time: bool,
+}
+
+/// A continuous state (model exchange) and its derivative, by value reference.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct StatePair {
+    /// The state.
+    pub state: u32,
+    /// Its time derivative.
+    pub derivative: u32,
 }
 
 /// The variables of one model and their scalars, indexed by value reference.
@@ -245,6 +262,7 @@ pub struct VariableTable<M> {
     variables: Vec<Variable<M>>,
     scalars: Vec<Scalar>,
     by_name: HashMap<String, u32>,
+    continuous_states: Vec<StatePair>,
 }
 
 impl<M> VariableTable<M> {
@@ -273,6 +291,24 @@ impl<M> VariableTable<M> {
     pub fn variable(&self, name: &str) -> Option<&Variable<M>> {
         self.variables.iter().find(|v| v.name == name)
     }
+    /// The continuous states and their derivatives, in the order of the
+    /// model's state vector (empty for a co-simulation-only model).
+    pub fn continuous_states(&self) -> &[StatePair] {
+        &self.continuous_states
+    }
+    /// True if the scalar `vr` is an initial unknown (the same rule in FMI
+    /// 2.0 section 2.2.8 and FMI 3.0 section 2.4.8): an output or calculated
+    /// parameter, or a continuous state or state derivative that is
+    /// calculated at initialization.
+    pub fn is_initial_unknown(&self, vr: u32) -> bool {
+        let Some((scalar, variable)) = self.scalar(vr) else {
+            return false;
+        };
+        let calculated = variable.initial == Some(Initial::Calculated);
+        let state = self.continuous_states.iter().any(|p| p.state == vr);
+        matches!(variable.causality, Causality::Output | Causality::CalculatedParameter)
+            || (calculated && (state || scalar.derivative_of.is_some()))
+    }
 }
 
 /// Value references of the elements of one variable, as the builder returns them.
@@ -285,6 +321,7 @@ pub struct TableBuilder<M> {
     variables: Vec<Variable<M>>,
     scalars: Vec<Scalar>,
     errors: Vec<String>,
+    continuous_states: Vec<StatePair>,
 }
 
 impl<M: 'static> Default for TableBuilder<M> {
@@ -293,6 +330,7 @@ impl<M: 'static> Default for TableBuilder<M> {
             variables: Vec::new(),
             scalars: Vec::new(),
             errors: Vec::new(),
+            continuous_states: Vec::new(),
         }
     }
 }
@@ -477,7 +515,78 @@ impl<M: 'static> TableBuilder<M> {
         )[0]
     }
 
-    /// Declares that the outputs `outputs` depend directly on the inputs `inputs`.
+    /// Real locals `name[1..n]` (continuous, computed by the model), read by
+    /// `get(model, element)`: values a master may inspect, such as a
+    /// continuous state that is not an output.
+    pub fn local<G>(&mut self, name: &str, n: usize, attrs: RealAttrs, description: &str, get: G) -> Refs
+    where
+        G: Fn(&M, usize) -> f64 + Send + Sync + 'static,
+    {
+        self.push(
+            Declaration {
+                name,
+                len: n,
+                description,
+                causality: Causality::Local,
+                variability: Variability::Continuous,
+                initial: Some(Initial::Calculated),
+            },
+            Kind::Real {
+                attrs,
+                starts: Vec::new(),
+                get: Box::new(get),
+                set: None,
+            },
+        )
+    }
+
+    /// Declares the scalar `state` a continuous state (the next one of the
+    /// model's state vector) and adds its derivative, a local named
+    /// `der(<state>)` in `unit` read by `get`. Returns the derivative's value
+    /// reference.
+    pub fn state_derivative<G>(&mut self, state: u32, unit: &'static str, description: &str, get: G) -> u32
+    where
+        G: Fn(&M) -> f64 + Send + Sync + 'static,
+    {
+        let Some(state_name) = self
+            .scalars
+            .get(state as usize)
+            .map(|s| self.variables[s.variable].element_name(s.element))
+        else {
+            self.errors
+                .push(format!("state_derivative: no scalar with value reference {state}"));
+            return u32::MAX;
+        };
+        if self.continuous_states.iter().any(|p| p.state == state) {
+            self.errors.push(format!("{state_name} is declared a state twice"));
+        }
+        let derivative = self.local(
+            &format!("der({state_name})"),
+            1,
+            RealAttrs::unit(unit),
+            description,
+            move |m, _| get(m),
+        )[0];
+        self.scalars[derivative as usize].derivative_of = Some(state);
+        self.continuous_states.push(StatePair { state, derivative });
+        derivative
+    }
+
+    /// Declares that the scalars `refs` also depend directly on time.
+    pub fn depends_on_time(&mut self, refs: &[u32]) {
+        for &r in refs {
+            match self.scalars.get_mut(r as usize) {
+                Some(s) => s.depends_on_time = true,
+                None => self
+                    .errors
+                    .push(format!("depends_on_time: no scalar with value reference {r}")),
+            }
+        }
+    }
+
+    /// Declares that the outputs `outputs` depend directly on the inputs
+    /// `inputs` (for model exchange also: outputs and state derivatives on
+    /// continuous states).
     pub fn depends(&mut self, outputs: &[u32], inputs: &[u32]) {
         for &o in outputs {
             match self.scalars.get_mut(o as usize) {
@@ -534,6 +643,7 @@ impl<M: 'static> TableBuilder<M> {
             variables: self.variables,
             scalars: self.scalars,
             by_name,
+            continuous_states: self.continuous_states,
         })
     }
 }
@@ -609,6 +719,35 @@ mod tests {
         assert_eq!(table.scalars()[0].depends_on, vec![3, 4, 5]);
         assert_eq!(table.scalars()[1].initial_depends_on, Some(vec![6, 4]));
         assert_eq!(table.scalars()[0].initial_depends_on, None);
+    }
+
+    #[test]
+    fn a_state_derivative_is_a_named_local_that_knows_its_state() {
+        let mut b = toy();
+        let x = b.refs("x");
+        let d = b.state_derivative(x[1], "m/s", "rate", |m| m.k);
+        let table = b.build().unwrap();
+        assert_eq!(table.scalar_name(d).as_deref(), Some("der(x[2])"));
+        assert_eq!(table.scalars()[d as usize].derivative_of, Some(x[1]));
+        assert_eq!(
+            table.continuous_states(),
+            [StatePair {
+                state: x[1],
+                derivative: d
+            }]
+        );
+        let (_, v) = table.scalar(d).unwrap();
+        assert_eq!(
+            (v.causality, v.variability),
+            (Causality::Local, Variability::Continuous)
+        );
+        let mut b = toy();
+        b.state_derivative(99, "m/s", "no such state", |m| m.k);
+        assert!(b.build().err().unwrap().contains("99"));
+        let mut b = toy();
+        b.state_derivative(0, "m/s", "once", |m| m.k);
+        b.state_derivative(0, "m/s", "twice", |m| m.k);
+        assert!(b.build().err().unwrap().contains("twice"));
     }
 
     #[test]

@@ -69,6 +69,11 @@ pub const UNITS: &[UnitDef] = &[
         }],
     },
     UnitDef {
+        name: "rad/s2",
+        base: [0, 0, -2, 0, 1],
+        display: &[],
+    },
+    UnitDef {
         name: "s",
         base: [0, 0, 1, 0, 0],
         display: &[DisplayUnit {

@@ -12,7 +12,7 @@
 
 use super::logger;
 use super::model_description::Fmi2Description;
-use super::state_table::Call;
+use super::state_table::{Call, Interface};
 use super::types::*;
 use crate::fmi::core::{Category, CoSimulation, Instance, Logger, ModelState, Session, StateHandle, Status};
 use crate::fmi::models::registry::{Visitor, for_each_model};
@@ -23,13 +23,15 @@ use std::sync::Arc;
 
 /// What the master's `fmi2Component` points to.
 pub struct Fmi2Instance {
-    inner: Box<dyn Instance>,
+    pub(super) inner: Box<dyn Instance>,
     /// The strings of the last `fmi2GetString`, valid until the next call.
     strings: Vec<CString>,
+    /// Instantiated as `fmi2ModelExchange` (else co-simulation).
+    pub(super) model_exchange: bool,
 }
 
 /// The text of a caught panic.
-fn panic_message(payload: &(dyn Any + Send)) -> &str {
+pub(crate) fn panic_message(payload: &(dyn Any + Send)) -> &str {
     payload
         .downcast_ref::<&str>()
         .copied()
@@ -39,7 +41,7 @@ fn panic_message(payload: &(dyn Any + Send)) -> &str {
 
 /// Serves `call` on the instance behind `c`: logs the call trace (if on),
 /// checks the state table, runs `body`, and turns a panic into an error.
-fn serve(
+pub(super) fn serve(
     c: Fmi2Component,
     call: Call,
     trace: impl FnOnce() -> String,
@@ -65,6 +67,17 @@ fn serve(
                 state.name()
             ));
         }
+        let interface = if instance.model_exchange {
+            Interface::ModelExchange
+        } else {
+            Interface::CoSimulation
+        };
+        if ![Interface::Both, interface].contains(&call.interface()) {
+            return instance.inner.fail(&format!(
+                "{}: not available to an instance for {interface:?}",
+                call.name()
+            ));
+        }
         body(instance)
     }));
     let status = match outcome {
@@ -83,7 +96,7 @@ fn serve(
 ///
 /// # Safety
 /// `ptr` must point to `n` valid elements when non-null.
-unsafe fn slice<'a, T>(ptr: *const T, n: usize) -> Option<&'a [T]> {
+pub(crate) unsafe fn slice<'a, T>(ptr: *const T, n: usize) -> Option<&'a [T]> {
     if n == 0 {
         Some(&[])
     } else if ptr.is_null() {
@@ -98,7 +111,7 @@ unsafe fn slice<'a, T>(ptr: *const T, n: usize) -> Option<&'a [T]> {
 ///
 /// # Safety
 /// `ptr` must point to `n` valid, writable elements when non-null.
-unsafe fn slice_mut<'a, T>(ptr: *mut T, n: usize) -> Option<&'a mut [T]> {
+pub(crate) unsafe fn slice_mut<'a, T>(ptr: *mut T, n: usize) -> Option<&'a mut [T]> {
     if n == 0 {
         Some(&mut [])
     } else if ptr.is_null() {
@@ -113,7 +126,7 @@ unsafe fn slice_mut<'a, T>(ptr: *mut T, n: usize) -> Option<&'a mut [T]> {
 ///
 /// # Safety
 /// Every non-null pointer must be a NUL-terminated string.
-unsafe fn strings(pointers: &[Fmi2String]) -> Result<Vec<String>, usize> {
+pub(crate) unsafe fn strings(pointers: &[Fmi2String]) -> Result<Vec<String>, usize> {
     pointers
         .iter()
         .enumerate()
@@ -128,7 +141,7 @@ unsafe fn strings(pointers: &[Fmi2String]) -> Result<Vec<String>, usize> {
         .collect()
 }
 
-fn null(instance: &mut Fmi2Instance, call: Call, argument: &str) -> Status {
+pub(super) fn null(instance: &mut Fmi2Instance, call: Call, argument: &str) -> Status {
     instance
         .inner
         .fail(&format!("{}: {argument} is a null pointer", call.name()))
@@ -149,6 +162,7 @@ pub extern "C" fn fmi2GetVersion() -> *const c_char {
 /// Finds the model whose FMI 2.0 GUID is `guid` and instantiates it.
 struct Instantiate {
     guid: String,
+    model_exchange: bool,
     logger: Option<Logger>,
     instance: Option<Box<dyn Instance>>,
     problems: Vec<String>,
@@ -172,7 +186,20 @@ impl Visitor for Instantiate {
         }
         let Some(logger) = self.logger.take() else { return };
         match Session::<M>::new(Arc::new(table), logger) {
-            Ok(session) => self.instance = Some(Box::new(session)),
+            Ok(mut session) => {
+                if self.model_exchange && session.model_exchange().is_none() {
+                    session.logger().log(
+                        Status::Error,
+                        Category::Error,
+                        &format!(
+                            "fmi2Instantiate: {} supports co-simulation only (fmuType must be fmi2CoSimulation)",
+                            M::IDENTIFIER
+                        ),
+                    );
+                } else {
+                    self.instance = Some(Box::new(session));
+                }
+            }
             Err((logger, message)) => {
                 logger.log(
                     Status::Error,
@@ -228,10 +255,10 @@ pub unsafe extern "C" fn fmi2Instantiate(
             Some(n) if n.is_empty() => return refuse(&logger, "instanceName is empty"),
             Some(_) => {}
         }
-        if fmu_type != FMI2_CO_SIMULATION {
+        if fmu_type != FMI2_CO_SIMULATION && fmu_type != FMI2_MODEL_EXCHANGE {
             return refuse(
                 &logger,
-                "this FMU supports co-simulation only (fmuType must be fmi2CoSimulation)",
+                &format!("fmuType {fmu_type} is neither fmi2ModelExchange (0) nor fmi2CoSimulation (1)"),
             );
         }
         if fmu_guid.is_null() {
@@ -241,6 +268,7 @@ pub unsafe extern "C" fn fmi2Instantiate(
         let guid = unsafe { CStr::from_ptr(fmu_guid) }.to_string_lossy().into_owned();
         let mut finder = Instantiate {
             guid,
+            model_exchange: fmu_type == FMI2_MODEL_EXCHANGE,
             logger: Some(logger),
             instance: None,
             problems: Vec::new(),
@@ -250,6 +278,7 @@ pub unsafe extern "C" fn fmi2Instantiate(
             (Some(inner), _) => Box::into_raw(Box::new(Fmi2Instance {
                 inner,
                 strings: Vec::new(),
+                model_exchange: finder.model_exchange,
             })) as Fmi2Component,
             (None, Some(logger)) => {
                 let mut message = format!(
@@ -362,7 +391,8 @@ pub unsafe extern "C" fn fmi2EnterInitializationMode(c: Fmi2Component) -> Fmi2St
     )
 }
 
-/// `fmi2ExitInitializationMode`: the instance enters `stepComplete`.
+/// `fmi2ExitInitializationMode`: the instance enters `stepComplete`
+/// (co-simulation) or event mode (model exchange).
 ///
 /// # Safety
 /// `c` is null or a live instance (one from [`fmi2Instantiate`], not yet freed, used by one
@@ -374,7 +404,14 @@ pub unsafe extern "C" fn fmi2ExitInitializationMode(c: Fmi2Component) -> Fmi2Sta
         c,
         call,
         || call.name().to_owned(),
-        |inst| inst.inner.exit_initialization_mode(call.name(), ModelState::StepMode),
+        |inst| {
+            let next = if inst.model_exchange {
+                ModelState::EventMode
+            } else {
+                ModelState::StepMode
+            };
+            inst.inner.exit_initialization_mode(call.name(), next)
+        },
     )
 }
 
@@ -672,7 +709,7 @@ pub unsafe extern "C" fn fmi2SetString(
 ///
 /// # Safety
 /// `out` is valid; `*out` is null or a state this library handed out.
-unsafe fn store_state(out: *mut Fmi2FmuState, state: StateHandle) {
+pub(crate) unsafe fn store_state(out: *mut Fmi2FmuState, state: StateHandle) {
     // SAFETY: by the caller's contract.
     unsafe {
         if !(*out).is_null() {
@@ -686,7 +723,7 @@ unsafe fn store_state(out: *mut Fmi2FmuState, state: StateHandle) {
 ///
 /// # Safety
 /// `state` is non-null and a live state from this library.
-unsafe fn saved<'a>(state: Fmi2FmuState) -> &'a (dyn Any + Send) {
+pub(crate) unsafe fn saved<'a>(state: Fmi2FmuState) -> &'a (dyn Any + Send) {
     // SAFETY: by the caller's contract.
     unsafe { &*(state as *const StateHandle) }.as_ref()
 }

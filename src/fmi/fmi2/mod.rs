@@ -1,13 +1,15 @@
-//! The FMI 2.0 co-simulation binding: the C types, the one allowed-call
-//! table of the state machine, the exported `fmi2*` entry points and the
-//! `modelDescription.xml` writer. Everything else is the version-neutral
+//! The FMI 2.0 binding, co-simulation and model exchange: the C types, the
+//! one allowed-call table of the state machines, the exported `fmi2*` entry
+//! points and the `modelDescription.xml` writer. Everything else is the version-neutral
 //! [`crate::fmi::core`].
 
 #[allow(unsafe_code)] // the C entry points: the master's pointers
-mod entry;
+pub(crate) mod entry;
 #[allow(unsafe_code)] // calls the host's logger callback
 mod logger;
 pub mod model_description;
+#[allow(unsafe_code)] // the C entry points of model exchange: the master's pointers
+mod model_exchange;
 pub mod state_table;
 pub mod types;
 

@@ -53,6 +53,8 @@ struct Root {
     variable_naming_convention: &'static str,
     #[serde(rename = "@numberOfEventIndicators")]
     number_of_event_indicators: u32,
+    #[serde(rename = "ModelExchange", skip_serializing_if = "Option::is_none")]
+    model_exchange: Option<ModelExchange>,
     #[serde(rename = "CoSimulation")]
     co_simulation: CoSimulation,
     #[serde(rename = "UnitDefinitions")]
@@ -65,6 +67,27 @@ struct Root {
     model_variables: ModelVariables,
     #[serde(rename = "ModelStructure")]
     model_structure: ModelStructure,
+}
+
+/// `<ModelExchange>`: written for a model with continuous states.
+#[derive(Serialize)]
+struct ModelExchange {
+    #[serde(rename = "@modelIdentifier")]
+    model_identifier: &'static str,
+    #[serde(rename = "@needsExecutionTool")]
+    needs_execution_tool: bool,
+    #[serde(rename = "@completedIntegratorStepNotNeeded")]
+    completed_integrator_step_not_needed: bool,
+    #[serde(rename = "@canBeInstantiatedOnlyOncePerProcess")]
+    can_be_instantiated_only_once_per_process: bool,
+    #[serde(rename = "@canNotUseMemoryManagementFunctions")]
+    can_not_use_memory_management_functions: bool,
+    #[serde(rename = "@canGetAndSetFMUstate")]
+    can_get_and_set_fmu_state: bool,
+    #[serde(rename = "@canSerializeFMUstate")]
+    can_serialize_fmu_state: bool,
+    #[serde(rename = "@providesDirectionalDerivative")]
+    provides_directional_derivative: bool,
 }
 
 #[derive(Serialize)]
@@ -194,6 +217,9 @@ enum KindXml {
         min: Option<f64>,
         #[serde(rename = "@max", skip_serializing_if = "Option::is_none")]
         max: Option<f64>,
+        /// For a state derivative: the index of its state.
+        #[serde(rename = "@derivative", skip_serializing_if = "Option::is_none")]
+        derivative: Option<usize>,
     },
     Boolean {
         #[serde(rename = "@start", skip_serializing_if = "Option::is_none")]
@@ -209,6 +235,8 @@ enum KindXml {
 struct ModelStructure {
     #[serde(rename = "Outputs")]
     outputs: Unknowns,
+    #[serde(rename = "Derivatives", skip_serializing_if = "Option::is_none")]
+    derivatives: Option<Unknowns>,
     #[serde(rename = "InitialUnknowns")]
     initial_unknowns: Unknowns,
 }
@@ -303,6 +331,7 @@ fn scalar_variables<M>(table: &VariableTable<M>) -> Vec<ScalarVariable> {
                     start: starts.get(s.element).copied(),
                     min: attrs.min,
                     max: attrs.max,
+                    derivative: s.derivative_of.map(|state| state as usize + 1),
                 },
                 Kind::Boolean { start, .. } => KindXml::Boolean { start: *start },
                 Kind::String { start, .. } => KindXml::String { start: *start },
@@ -335,13 +364,34 @@ fn render<M: Model>(table: &VariableTable<M>) -> Result<String, String> {
                 dependencies: Some(indices(table, &s.depends_on)?),
             });
         }
-        if matches!(causality(s), Causality::Output | Causality::CalculatedParameter) {
+        if table.is_initial_unknown(vr as u32) {
             initial_unknowns.push(Unknown {
                 index: vr + 1,
                 dependencies: s.initial_depends_on.as_deref().map(|d| indices(table, d)).transpose()?,
             });
         }
     }
+    // In the order of the state vector, as fmi2GetDerivatives returns them.
+    let derivatives: Vec<Unknown> = table
+        .continuous_states()
+        .iter()
+        .map(|p| {
+            Ok(Unknown {
+                index: p.derivative as usize + 1,
+                dependencies: Some(indices(table, &table.scalars()[p.derivative as usize].depends_on)?),
+            })
+        })
+        .collect::<Result<_, String>>()?;
+    let model_exchange = (!derivatives.is_empty()).then_some(ModelExchange {
+        model_identifier: M::IDENTIFIER,
+        needs_execution_tool: false,
+        completed_integrator_step_not_needed: true,
+        can_be_instantiated_only_once_per_process: false,
+        can_not_use_memory_management_functions: true,
+        can_get_and_set_fmu_state: true,
+        can_serialize_fmu_state: true,
+        provides_directional_derivative: false,
+    });
     let experiment = M::default_experiment();
     let root = Root {
         fmi_version: "2.0",
@@ -355,6 +405,7 @@ fn render<M: Model>(table: &VariableTable<M>) -> Result<String, String> {
         generation_date_and_time: GENERATION_DATE,
         variable_naming_convention: "structured",
         number_of_event_indicators: 0,
+        model_exchange,
         co_simulation: CoSimulation {
             model_identifier: M::IDENTIFIER,
             needs_execution_tool: false,
@@ -390,6 +441,7 @@ fn render<M: Model>(table: &VariableTable<M>) -> Result<String, String> {
         },
         model_structure: ModelStructure {
             outputs: Unknowns { unknowns: outputs },
+            derivatives: (!derivatives.is_empty()).then_some(Unknowns { unknowns: derivatives }),
             initial_unknowns: Unknowns {
                 unknowns: initial_unknowns,
             },

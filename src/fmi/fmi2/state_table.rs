@@ -1,7 +1,15 @@
-//! The FMI 2.0 co-simulation state table (FMI 2.0.4 section 4.2.4): which
-//! function may be called in which state, in one place. Every entry point
-//! asks [`Call::allowed_in`] before doing anything; a call outside its
-//! states is answered with a logged "illegal call sequence" and `fmi2Error`.
+//! The FMI 2.0 state tables, co-simulation (FMI 2.0.4 section 4.2.4) and
+//! model exchange (section 3.2.3): which function may be called in which
+//! state, in one place. Every entry point asks [`Call::allowed_in`] before
+//! doing anything; a call outside its states is answered with a logged
+//! "illegal call sequence" and `fmi2Error`.
+//!
+//! One mask per function serves both interfaces: the states of the two
+//! machines are disjoint except `instantiated`, initialization mode,
+//! `terminated` and `error`, and in those the two tables agree for every
+//! function they share (the tests check this against both transcriptions).
+//! A function of one interface only is refused by its entry point when the
+//! instance is of the other.
 //!
 //! The states `stepInProgress` and `stepCanceled` are never entered (steps
 //! are synchronous), so functions allowed only there (`fmi2CancelStep`) are
@@ -21,17 +29,24 @@ const INSTANTIATED: u16 = bit(ModelState::Instantiated);
 const INITIALIZATION: u16 = bit(ModelState::InitializationMode);
 const STEP_COMPLETE: u16 = bit(ModelState::StepMode);
 const STEP_FAILED: u16 = bit(ModelState::StepFailed);
+const EVENT: u16 = bit(ModelState::EventMode);
+const CONTINUOUS_TIME: u16 = bit(ModelState::ContinuousTimeMode);
 const TERMINATED: u16 = bit(ModelState::Terminated);
 const ERROR: u16 = bit(ModelState::Error);
 
 /// Every state an instance can be in (freeing, resetting, FMU states).
-const ANY: u16 = INSTANTIATED | INITIALIZATION | STEP_COMPLETE | STEP_FAILED | TERMINATED | ERROR;
+const ANY: u16 =
+    INSTANTIATED | INITIALIZATION | STEP_COMPLETE | STEP_FAILED | EVENT | CONTINUOUS_TIME | TERMINATED | ERROR;
 /// Where values may be read (in `stepFailed` and `error` for inspection).
-const READABLE: u16 = INITIALIZATION | STEP_COMPLETE | STEP_FAILED | TERMINATED | ERROR;
-/// Where values may be written (which ones: [`crate::fmi::core::Session::settable`]).
-const WRITABLE: u16 = INSTANTIATED | INITIALIZATION | STEP_COMPLETE;
+const READABLE: u16 = INITIALIZATION | STEP_COMPLETE | STEP_FAILED | EVENT | CONTINUOUS_TIME | TERMINATED | ERROR;
+/// Where Reals may be written (which ones: [`crate::fmi::core::Session::settable`]).
+const WRITABLE: u16 = INSTANTIATED | INITIALIZATION | STEP_COMPLETE | EVENT | CONTINUOUS_TIME;
+/// Where Integers, Booleans and Strings may be written (none is continuous).
+const WRITABLE_DISCRETE: u16 = INSTANTIATED | INITIALIZATION | STEP_COMPLETE | EVENT;
 /// Where the co-simulation status functions answer.
 const STATUS: u16 = STEP_COMPLETE | STEP_FAILED | TERMINATED;
+/// Where model-exchange evaluations may be read.
+const EVALUATIONS: u16 = INITIALIZATION | EVENT | CONTINUOUS_TIME | TERMINATED | ERROR;
 
 /// The FMI 2.0 functions that take an instance.
 #[allow(missing_docs)]
@@ -68,11 +83,32 @@ pub enum Call {
     GetIntegerStatus,
     GetBooleanStatus,
     GetStringStatus,
+    EnterEventMode,
+    NewDiscreteStates,
+    EnterContinuousTimeMode,
+    CompletedIntegratorStep,
+    SetTime,
+    SetContinuousStates,
+    GetEventIndicators,
+    GetContinuousStates,
+    GetDerivatives,
+    GetNominalsOfContinuousStates,
+}
+
+/// The interface a function belongs to.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Interface {
+    /// Common to co-simulation and model exchange.
+    Both,
+    /// Co-simulation only.
+    CoSimulation,
+    /// Model exchange only.
+    ModelExchange,
 }
 
 impl Call {
-    /// Every function, for tests that go through the whole table.
-    pub const ALL: [Call; 31] = [
+    /// The functions of the co-simulation table, in the standard's order.
+    pub const CO_SIMULATION: [Call; 31] = [
         Call::SetDebugLogging,
         Call::FreeInstance,
         Call::SetupExperiment,
@@ -105,6 +141,68 @@ impl Call {
         Call::GetBooleanStatus,
         Call::GetStringStatus,
     ];
+
+    /// The functions of the model-exchange table, in the standard's order.
+    pub const MODEL_EXCHANGE: [Call; 32] = [
+        Call::SetDebugLogging,
+        Call::FreeInstance,
+        Call::SetupExperiment,
+        Call::EnterInitializationMode,
+        Call::ExitInitializationMode,
+        Call::Terminate,
+        Call::Reset,
+        Call::GetReal,
+        Call::GetInteger,
+        Call::GetBoolean,
+        Call::GetString,
+        Call::SetReal,
+        Call::SetInteger,
+        Call::SetBoolean,
+        Call::SetString,
+        Call::GetFmuState,
+        Call::SetFmuState,
+        Call::FreeFmuState,
+        Call::SerializedFmuStateSize,
+        Call::SerializeFmuState,
+        Call::DeSerializeFmuState,
+        Call::GetDirectionalDerivative,
+        Call::EnterEventMode,
+        Call::NewDiscreteStates,
+        Call::EnterContinuousTimeMode,
+        Call::CompletedIntegratorStep,
+        Call::SetTime,
+        Call::SetContinuousStates,
+        Call::GetEventIndicators,
+        Call::GetContinuousStates,
+        Call::GetDerivatives,
+        Call::GetNominalsOfContinuousStates,
+    ];
+
+    /// The interface the function belongs to.
+    pub fn interface(self) -> Interface {
+        match self {
+            Call::SetRealInputDerivatives
+            | Call::GetRealOutputDerivatives
+            | Call::DoStep
+            | Call::CancelStep
+            | Call::GetStatus
+            | Call::GetRealStatus
+            | Call::GetIntegerStatus
+            | Call::GetBooleanStatus
+            | Call::GetStringStatus => Interface::CoSimulation,
+            Call::EnterEventMode
+            | Call::NewDiscreteStates
+            | Call::EnterContinuousTimeMode
+            | Call::CompletedIntegratorStep
+            | Call::SetTime
+            | Call::SetContinuousStates
+            | Call::GetEventIndicators
+            | Call::GetContinuousStates
+            | Call::GetDerivatives
+            | Call::GetNominalsOfContinuousStates => Interface::ModelExchange,
+            _ => Interface::Both,
+        }
+    }
 
     /// The C name of the function.
     pub fn name(self) -> &'static str {
@@ -140,6 +238,16 @@ impl Call {
             Call::GetIntegerStatus => "fmi2GetIntegerStatus",
             Call::GetBooleanStatus => "fmi2GetBooleanStatus",
             Call::GetStringStatus => "fmi2GetStringStatus",
+            Call::EnterEventMode => "fmi2EnterEventMode",
+            Call::NewDiscreteStates => "fmi2NewDiscreteStates",
+            Call::EnterContinuousTimeMode => "fmi2EnterContinuousTimeMode",
+            Call::CompletedIntegratorStep => "fmi2CompletedIntegratorStep",
+            Call::SetTime => "fmi2SetTime",
+            Call::SetContinuousStates => "fmi2SetContinuousStates",
+            Call::GetEventIndicators => "fmi2GetEventIndicators",
+            Call::GetContinuousStates => "fmi2GetContinuousStates",
+            Call::GetDerivatives => "fmi2GetDerivatives",
+            Call::GetNominalsOfContinuousStates => "fmi2GetNominalsOfContinuousStates",
         }
     }
 
@@ -148,9 +256,10 @@ impl Call {
             Call::SetDebugLogging | Call::FreeInstance | Call::Reset => ANY,
             Call::SetupExperiment | Call::EnterInitializationMode => INSTANTIATED,
             Call::ExitInitializationMode => INITIALIZATION,
-            Call::Terminate => STEP_COMPLETE | STEP_FAILED,
+            Call::Terminate => STEP_COMPLETE | STEP_FAILED | EVENT | CONTINUOUS_TIME,
             Call::GetReal | Call::GetInteger | Call::GetBoolean | Call::GetString => READABLE,
-            Call::SetReal | Call::SetInteger | Call::SetBoolean | Call::SetString => WRITABLE,
+            Call::SetReal => WRITABLE,
+            Call::SetInteger | Call::SetBoolean | Call::SetString => WRITABLE_DISCRETE,
             Call::GetFmuState
             | Call::SetFmuState
             | Call::FreeFmuState
@@ -158,7 +267,7 @@ impl Call {
             | Call::SerializeFmuState
             | Call::DeSerializeFmuState => ANY,
             Call::GetDirectionalDerivative => READABLE,
-            Call::SetRealInputDerivatives => WRITABLE,
+            Call::SetRealInputDerivatives => INSTANTIATED | INITIALIZATION | STEP_COMPLETE,
             Call::GetRealOutputDerivatives => STEP_COMPLETE | STEP_FAILED | TERMINATED | ERROR,
             Call::DoStep => STEP_COMPLETE,
             Call::CancelStep => 0,
@@ -167,10 +276,15 @@ impl Call {
             | Call::GetIntegerStatus
             | Call::GetBooleanStatus
             | Call::GetStringStatus => STATUS,
+            Call::EnterEventMode | Call::CompletedIntegratorStep | Call::SetContinuousStates => CONTINUOUS_TIME,
+            Call::NewDiscreteStates | Call::EnterContinuousTimeMode => EVENT,
+            Call::SetTime => EVENT | CONTINUOUS_TIME,
+            Call::GetEventIndicators | Call::GetContinuousStates | Call::GetDerivatives => EVALUATIONS,
+            Call::GetNominalsOfContinuousStates => INSTANTIATED | EVENT | CONTINUOUS_TIME | TERMINATED | ERROR,
         })
     }
 
-    /// True if the FMI 2.0 co-simulation state table allows the call in `state`.
+    /// True if the FMI 2.0 state table of the call's interface allows it in `state`.
     pub fn allowed_in(self, state: ModelState) -> bool {
         self.mask().0 & bit(state) != 0
     }
@@ -181,9 +295,10 @@ mod tests {
     use super::*;
     use ModelState::*;
 
-    /// The table as the standard prints it, transcribed row by row (x =
-    /// allowed), independently of the masks above: columns instantiated,
-    /// initialization mode, stepComplete, stepFailed, terminated, error.
+    /// The co-simulation table as the standard prints it (section 4.2.4),
+    /// transcribed row by row (x = allowed), independently of the masks
+    /// above: columns instantiated, initialization mode, stepComplete,
+    /// stepFailed, terminated, error.
     const STANDARD: [(&str, &str); 31] = [
         ("fmi2SetDebugLogging", "xxxxxx"),
         ("fmi2FreeInstance", "xxxxxx"),
@@ -218,8 +333,63 @@ mod tests {
         ("fmi2GetStringStatus", "..xxx."),
     ];
 
+    /// The model-exchange table as the standard prints it (section 3.2.3),
+    /// transcribed the same way: columns instantiated, initialization mode,
+    /// event mode, continuous-time mode, terminated, error.
+    const STANDARD_ME: [(&str, &str); 32] = [
+        ("fmi2SetDebugLogging", "xxxxxx"),
+        ("fmi2FreeInstance", "xxxxxx"),
+        ("fmi2SetupExperiment", "x....."),
+        ("fmi2EnterInitializationMode", "x....."),
+        ("fmi2ExitInitializationMode", ".x...."),
+        ("fmi2Terminate", "..xx.."),
+        ("fmi2Reset", "xxxxxx"),
+        ("fmi2GetReal", ".xxxxx"),
+        ("fmi2GetInteger", ".xxxxx"),
+        ("fmi2GetBoolean", ".xxxxx"),
+        ("fmi2GetString", ".xxxxx"),
+        ("fmi2SetReal", "xxxx.."),
+        ("fmi2SetInteger", "xxx..."),
+        ("fmi2SetBoolean", "xxx..."),
+        ("fmi2SetString", "xxx..."),
+        ("fmi2GetFMUstate", "xxxxxx"),
+        ("fmi2SetFMUstate", "xxxxxx"),
+        ("fmi2FreeFMUstate", "xxxxxx"),
+        ("fmi2SerializedFMUstateSize", "xxxxxx"),
+        ("fmi2SerializeFMUstate", "xxxxxx"),
+        ("fmi2DeSerializeFMUstate", "xxxxxx"),
+        ("fmi2GetDirectionalDerivative", ".xxxxx"),
+        ("fmi2EnterEventMode", "...x.."),
+        ("fmi2NewDiscreteStates", "..x..."),
+        ("fmi2EnterContinuousTimeMode", "..x..."),
+        ("fmi2CompletedIntegratorStep", "...x.."),
+        ("fmi2SetTime", "..xx.."),
+        ("fmi2SetContinuousStates", "...x.."),
+        ("fmi2GetEventIndicators", ".xxxxx"),
+        ("fmi2GetContinuousStates", ".xxxxx"),
+        ("fmi2GetDerivatives", ".xxxxx"),
+        ("fmi2GetNominalsOfContinuousStates", "x.xxxx"),
+    ];
+
+    fn check(calls: &[Call], standard: &[(&str, &str)], states: [ModelState; 6], other: [ModelState; 2]) -> usize {
+        let mut pairs = 0;
+        for (call, (name, row)) in calls.iter().zip(standard) {
+            assert_eq!(call.name(), *name);
+            for (state, mark) in states.iter().zip(row.chars()) {
+                assert_eq!(call.allowed_in(*state), mark == 'x', "{name} in {state:?}");
+                pairs += 1;
+            }
+            // A function of this interface only is never allowed in the
+            // states of the other (which its instances never enter).
+            if call.interface() != Interface::Both {
+                assert!(!other.iter().any(|s| call.allowed_in(*s)), "{name} in {other:?}");
+            }
+        }
+        pairs
+    }
+
     #[test]
-    fn every_pair_matches_the_standards_table() {
+    fn every_pair_matches_the_standards_co_simulation_table() {
         let states = [
             Instantiated,
             InitializationMode,
@@ -228,16 +398,35 @@ mod tests {
             Terminated,
             Error,
         ];
-        let mut pairs = 0;
-        for (call, (name, row)) in Call::ALL.iter().zip(STANDARD) {
-            assert_eq!(call.name(), name);
-            for (state, mark) in states.iter().zip(row.chars()) {
-                assert_eq!(call.allowed_in(*state), mark == 'x', "{name} in {state:?}");
-                pairs += 1;
-            }
-            // Model exchange states are never entered by a co-simulation instance.
-            assert!(!call.allowed_in(EventMode) && !call.allowed_in(ContinuousTimeMode));
-        }
-        assert_eq!(pairs, 186);
+        assert_eq!(
+            check(&Call::CO_SIMULATION, &STANDARD, states, [EventMode, ContinuousTimeMode]),
+            186
+        );
+        assert!(
+            Call::CO_SIMULATION
+                .iter()
+                .all(|c| c.interface() != Interface::ModelExchange)
+        );
+    }
+
+    #[test]
+    fn every_pair_matches_the_standards_model_exchange_table() {
+        let states = [
+            Instantiated,
+            InitializationMode,
+            EventMode,
+            ContinuousTimeMode,
+            Terminated,
+            Error,
+        ];
+        assert_eq!(
+            check(&Call::MODEL_EXCHANGE, &STANDARD_ME, states, [StepMode, StepFailed]),
+            192
+        );
+        assert!(
+            Call::MODEL_EXCHANGE
+                .iter()
+                .all(|c| c.interface() != Interface::CoSimulation)
+        );
     }
 }

@@ -18,6 +18,8 @@ pub type Fmi2Boolean = c_int;
 pub type Fmi2String = *const c_char;
 /// `fmi2Type`: `fmi2ModelExchange` = 0, `fmi2CoSimulation` = 1.
 pub type Fmi2Type = c_int;
+/// `fmi2ModelExchange`.
+pub const FMI2_MODEL_EXCHANGE: Fmi2Type = 0;
 /// `fmi2CoSimulation`.
 pub const FMI2_CO_SIMULATION: Fmi2Type = 1;
 
@@ -76,4 +78,22 @@ pub struct Fmi2CallbackFunctions {
     pub step_finished: Option<unsafe extern "C" fn(Fmi2ComponentEnvironment, Fmi2Status)>,
     /// Handed back to the logger.
     pub component_environment: Fmi2ComponentEnvironment,
+}
+
+/// `fmi2EventInfo`, filled by `fmi2NewDiscreteStates`.
+#[repr(C)]
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Fmi2EventInfo {
+    /// `newDiscreteStatesNeeded`.
+    pub new_discrete_states_needed: Fmi2Boolean,
+    /// `terminateSimulation`.
+    pub terminate_simulation: Fmi2Boolean,
+    /// `nominalsOfContinuousStatesChanged`.
+    pub nominals_of_continuous_states_changed: Fmi2Boolean,
+    /// `valuesOfContinuousStatesChanged`.
+    pub values_of_continuous_states_changed: Fmi2Boolean,
+    /// `nextEventTimeDefined`.
+    pub next_event_time_defined: Fmi2Boolean,
+    /// `nextEventTime`, s.
+    pub next_event_time: f64,
 }

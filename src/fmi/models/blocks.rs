@@ -511,8 +511,8 @@ pub fn plant_outputs<M: 'static>(b: &mut TableBuilder<M>, view: PlantView<M>) ->
         "q",
         4,
         RealAttrs::unit("1").min(-1.0).max(1.0),
-        "Attitude as the body-to-ground unit quaternion (q_x, q_y, q_z, q_w); D^{B/G} = R(q)^T",
-        move |m, i| s(m).quaternion().coords[i],
+        "Attitude as the body-to-ground unit quaternion (q_x, q_y, q_z, q_w); D^{B/G} = R(q)^T; renormalised to unit length",
+        move |m, i| s(m).quaternion().normalize().coords[i],
     ));
     refs.extend(b.output(
         "Omega",

@@ -48,6 +48,11 @@ pub fn plant_controller() -> Vec<Connection> {
     to_controller.chain(to_plant).collect()
 }
 
+/// The model identifiers of the pair: the plant, then the controller.
+pub fn models() -> [&'static str; 2] {
+    [PlantFmu::IDENTIFIER, ControllerFmu::IDENTIFIER]
+}
+
 /// The connections as the JSON file packaging writes
 /// (`modelDescription/connections.json`, and beside the FMUs), which the
 /// Python masters, the importer tests and the Rust `fmi` crate test read:

@@ -209,6 +209,8 @@ impl Model for ControllerFmu {
             |m, _, x| m.external_reference.heading_rad = x,
         ));
         b.depends(&outputs, &inputs);
+        // The mission reference is a function of time.
+        b.depends_on_time(&outputs);
         controller_parameters(&mut b, (|m| &m.params, |m| &mut m.params));
         vehicle_parameters(&mut b, (|m| &m.params.design_vehicle, |m| &mut m.params.design_vehicle));
         mission_parameters(&mut b, (|m| &m.mission, |m| &mut m.mission));

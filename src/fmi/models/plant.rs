@@ -6,7 +6,8 @@ use super::blocks::{
 };
 use crate::control::Mission;
 use crate::fmi::core::{
-    CoSimulation, DefaultExperiment, Model, ModelExchange, Outcome, RealAttrs, StepError, TableBuilder, VariableTable,
+    CoSimulation, DefaultExperiment, ExchangeInstance, Model, ModelExchange, Outcome, RealAttrs, Session, StepError,
+    TableBuilder, VariableTable,
 };
 use crate::params::{Ambient, VehicleParams};
 use crate::physics::{Plant, PlantInput, PlantState, STATE_DIM};
@@ -50,6 +51,108 @@ pub fn declare_initial_dependencies<M: 'static>(b: &mut TableBuilder<M>) {
     b.initial_depends(&["omega", "omega_hover"], &hover);
 }
 
+/// How far the norm of the attitude quaternion may drift from 1 while a
+/// master's integrator carries it as a state: the declared range of each
+/// component of `q_state` is `[-1 - tol, 1 + tol]`, and an evaluation at a
+/// norm outside `[1 - tol, 1 + tol]` is discarded. The exact dynamics keep
+/// the norm at 1 (the derivative of `q` is orthogonal to `q`), so an
+/// integration within any usable tolerance never comes near either bound.
+pub const QUATERNION_NORM_TOLERANCE: f64 = 0.1;
+
+/// The state vector [`PlantState::vector`] as model-exchange states: the
+/// outputs `r`, `v`, `Omega`, `omega` are states themselves; the attitude is
+/// the local `q_state` (the output `q` is it renormalised). Then one
+/// derivative `der(...)` per state, from [`Plant::derivative`], with the
+/// states and inputs it depends on, and the outputs' dependencies on the
+/// states.
+fn declare_continuous_states(b: &mut TableBuilder<PlantFmu>) {
+    let bound = 1.0 + QUATERNION_NORM_TOLERANCE;
+    let q_state = b.local(
+        "q_state",
+        4,
+        RealAttrs::unit("1").min(-bound).max(bound),
+        "Attitude quaternion (q_x, q_y, q_z, q_w) as integrated: the model-exchange state, not renormalised (its norm stays 1 under a correct integration)",
+        |m, i| m.state.quaternion().coords[i],
+    );
+    b.initial_depends(&["q_state[1]", "q_state[2]"], &[]);
+    b.initial_depends(&["q_state[3]", "q_state[4]"], &["psi_start"]);
+    let (r, v, omega_body, rotors) = (b.refs("r"), b.refs("v"), b.refs("Omega"), b.refs("omega"));
+    // Units of the states' derivatives, block by block, in state-vector order.
+    let blocks: [(&[u32], &'static str, &str); 5] = [
+        (&r, "m/s", "Rate of the position r (13)"),
+        (&v, "m/s2", "Acceleration dv/dt in S_G (13), (20)-(21)"),
+        (&q_state, "1/s", "Quaternion rate 1/2 q (0, Omega) (10)"),
+        (
+            &omega_body,
+            "rad/s2",
+            "Angular acceleration dOmega/dt in S_B (17), (20)-(21)",
+        ),
+        (&rotors, "rad/s2", "Rotor acceleration (4)"),
+    ];
+    let states: Vec<u32> = blocks.iter().flat_map(|(refs, _, _)| refs.iter().copied()).collect();
+    let mut derivatives = Vec::with_capacity(states.len());
+    for (refs, unit, description) in blocks {
+        for &state in refs {
+            let i = derivatives.len();
+            derivatives.push(b.state_derivative(state, unit, description, move |m| {
+                m.plant.derivative(&m.state, &m.input).vector[i]
+            }));
+        }
+    }
+    let (commands, force, torque) = (b.refs("omega_cmd"), b.refs("F_dist"), b.refs("T_dist"));
+    let blocks_of = |offset: usize, n: usize| &derivatives[offset..offset + n];
+    let all = |groups: &[&[u32]]| -> Vec<u32> { groups.iter().flat_map(|g| g.iter().copied()).collect() };
+    // (13): dr/dt = v.
+    for (d, s) in blocks_of(0, 3).iter().zip(&v) {
+        b.depends(&[*d], &[*s]);
+    }
+    // (13), (17) with (20)-(21), solved together through the generalized
+    // mass. Its structure (diagonal J, an oblate spheroid symmetric about the
+    // body z axis with its centre on it, rotors spinning about z) splits the
+    // body-frame motion into surge-pitch (x, Omega_2), sway-roll (y, Omega_1),
+    // heave and yaw: the yaw rate couples to no translation; the rotors'
+    // reaction torque (which carries the commands) acts on yaw only.
+    let (roll, pitch, yaw) = (derivatives[10], derivatives[11], derivatives[12]);
+    let translation = all(&[&q_state, &v, &omega_body, &rotors, &force, &torque[..2]]);
+    b.depends(blocks_of(3, 3), &translation);
+    b.depends(
+        &[roll],
+        &all(&[&q_state, &v, &omega_body, &rotors, &force, &torque[..1]]),
+    );
+    b.depends(
+        &[pitch],
+        &all(&[&q_state, &v, &omega_body, &rotors, &force, &torque[1..2]]),
+    );
+    // Yaw: the gyroscopic terms of the other two rates, the rotors' speeds
+    // and (through dw/dt) commands, and the yaw disturbance.
+    b.depends(&[yaw], &all(&[&omega_body[..2], &rotors, &commands, &torque[2..]]));
+    // (10): dq/dt = 1/2 q (0, Omega): each component depends on the other
+    // three and on every rate.
+    for (i, &d) in blocks_of(6, 4).iter().enumerate() {
+        let others: Vec<u32> = q_state
+            .iter()
+            .enumerate()
+            .filter(|(j, _)| *j != i)
+            .map(|(_, &q)| q)
+            .collect();
+        b.depends(&[d], &all(&[&others, &omega_body]));
+    }
+    // (4): each rotor follows its own command.
+    for ((d, w), c) in blocks_of(13, 6).iter().zip(&rotors).zip(&commands) {
+        b.depends(&[*d], &[*w, *c]);
+    }
+    // The outputs read the states: each of r, v, Omega, omega is its own
+    // state; the attitude outputs are functions of q_state.
+    for refs in [&r, &v, &omega_body, &rotors] {
+        for &s in refs.iter() {
+            b.depends(&[s], &[s]);
+        }
+    }
+    let attitude: Vec<u32> = ["phi", "theta", "psi", "q"].iter().flat_map(|n| b.refs(n)).collect();
+    b.depends(&attitude, &q_state);
+    debug_assert_eq!(states.len(), STATE_DIM);
+}
+
 impl Model for PlantFmu {
     const IDENTIFIER: &'static str = "HexaAirshipPlant";
     const DESCRIPTION: &'static str = "Hexa-rotor airship plant (dos Santos & Cunha Jr. 2019): rigid body with rotor dynamics, aerostatics and oblate-spheroid added mass";
@@ -69,12 +172,14 @@ impl Model for PlantFmu {
             |m, i, x| m.input.rotor_speed_cmd_rad_s[i] = x,
         );
         disturbance_inputs(&mut b, (|m| &m.input, |m| &mut m.input));
+        // No output depends directly on an input (no feedthrough).
         b.depends(&outputs, &[]);
         ambient_parameters(&mut b, (|m| &m.ambient, |m| &mut m.ambient));
         vehicle_parameters(&mut b, (|m| &m.vehicle, |m| &mut m.vehicle));
         mission_parameters(&mut b, (|m| &m.start, |m| &mut m.start));
         integration_step_parameter(&mut b, (|m| &m.integration_step_s, |m| &mut m.integration_step_s));
         declare_initial_dependencies(&mut b);
+        declare_continuous_states(&mut b);
         b.build()
     }
 
@@ -131,6 +236,10 @@ impl Model for PlantFmu {
         Ok(())
     }
 
+    fn exchange_view(session: &mut Session<Self>) -> Option<&mut dyn ExchangeInstance> {
+        Some(session)
+    }
+
     fn documentation_html() -> &'static str {
         "<p>State: position r and velocity v of B in S_G, the body-to-ground quaternion q, the body rate Omega and the six rotor speeds omega. \
          Each communication step is integrated with classic RK4 in equal substeps of at most h.</p>\
@@ -178,6 +287,16 @@ impl ModelExchange for PlantFmu {
 
     fn set_time(&mut self, _t_s: f64) {
         // The plant is autonomous: its derivative does not depend on time.
+    }
+
+    fn check_continuous_states(&self) -> Result<(), String> {
+        let norm = self.state.quaternion().norm();
+        if !((1.0 - QUATERNION_NORM_TOLERANCE)..=(1.0 + QUATERNION_NORM_TOLERANCE)).contains(&norm) {
+            return Err(format!(
+                "the attitude state q_state has norm {norm:.6}, outside 1 +- {QUATERNION_NORM_TOLERANCE}: the integration has drifted (tighten the tolerance or shorten the step)"
+            ));
+        }
+        check_state(&self.state)
     }
 }
 

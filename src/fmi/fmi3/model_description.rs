@@ -1,0 +1,547 @@
+//! The FMI 3.0 `modelDescription.xml` of a model, written from the same
+//! variable table as the FMI 2.0 one (serde + quick-xml), and its
+//! `instantiationToken`: the hash of the rendered file.
+//!
+//! Vectors stay structured scalars (`r[1]`, `r[2]`, `r[3]`, each a `Float64`
+//! with the value reference it has in FMI 2.0), not FMI 3.0 arrays; see
+//! the README ("Vectors in FMI 3.0") for why. FMI 3.0 requires exactly one
+//! independent variable: `time`, whose value reference follows the table's
+//! last scalar ([`time_value_reference`]).
+
+use crate::fmi::core::hash::{GUID_PLACEHOLDER, stamp_guid};
+use crate::fmi::core::logging::CATEGORIES;
+use crate::fmi::core::{Causality, Kind, Model, VariableTable, units};
+use crate::fmi::fmi2::GENERATION_DATE;
+use serde::Serialize;
+use std::collections::BTreeSet;
+
+/// A model's FMI 3.0 model description and its instantiation token.
+pub struct Fmi3Description {
+    /// The complete `modelDescription.xml`.
+    pub xml: String,
+    /// Its `instantiationToken` (the hash of the XML, see [`stamp_guid`]).
+    pub token: String,
+}
+
+impl Fmi3Description {
+    /// Renders the description of `M` from its table.
+    pub fn of<M: Model>(table: &VariableTable<M>) -> Result<Self, String> {
+        let (xml, token) = stamp_guid(&render::<M>(table)?)?;
+        Ok(Self { xml, token })
+    }
+}
+
+/// The value reference of the independent variable `time`: one past the
+/// table's last scalar, so that every other value reference is the one the
+/// scalar has in FMI 2.0.
+pub fn time_value_reference<M>(table: &VariableTable<M>) -> u32 {
+    table.scalars().len() as u32
+}
+
+#[derive(Serialize)]
+#[serde(rename = "fmiModelDescription")]
+struct Root {
+    #[serde(rename = "@fmiVersion")]
+    fmi_version: &'static str,
+    #[serde(rename = "@modelName")]
+    model_name: &'static str,
+    #[serde(rename = "@instantiationToken")]
+    instantiation_token: String,
+    #[serde(rename = "@description")]
+    description: &'static str,
+    #[serde(rename = "@author")]
+    author: &'static str,
+    #[serde(rename = "@version")]
+    version: &'static str,
+    #[serde(rename = "@license")]
+    license: &'static str,
+    #[serde(rename = "@generationTool")]
+    generation_tool: String,
+    #[serde(rename = "@generationDateAndTime")]
+    generation_date_and_time: &'static str,
+    #[serde(rename = "@variableNamingConvention")]
+    variable_naming_convention: &'static str,
+    #[serde(rename = "ModelExchange", skip_serializing_if = "Option::is_none")]
+    model_exchange: Option<ModelExchange>,
+    #[serde(rename = "CoSimulation")]
+    co_simulation: CoSimulation,
+    #[serde(rename = "UnitDefinitions")]
+    unit_definitions: UnitDefinitions,
+    #[serde(rename = "LogCategories")]
+    log_categories: LogCategories,
+    #[serde(rename = "DefaultExperiment")]
+    default_experiment: DefaultExperimentXml,
+    #[serde(rename = "ModelVariables")]
+    model_variables: ModelVariables,
+    #[serde(rename = "ModelStructure")]
+    model_structure: ModelStructure,
+}
+
+/// The attributes every interface type has (`fmi3InterfaceType`).
+#[derive(Serialize)]
+struct InterfaceCommon {
+    #[serde(rename = "@modelIdentifier")]
+    model_identifier: &'static str,
+    #[serde(rename = "@needsExecutionTool")]
+    needs_execution_tool: bool,
+    #[serde(rename = "@canBeInstantiatedOnlyOncePerProcess")]
+    can_be_instantiated_only_once_per_process: bool,
+    #[serde(rename = "@canGetAndSetFMUState")]
+    can_get_and_set_fmu_state: bool,
+    #[serde(rename = "@canSerializeFMUState")]
+    can_serialize_fmu_state: bool,
+    #[serde(rename = "@providesDirectionalDerivatives")]
+    provides_directional_derivatives: bool,
+    #[serde(rename = "@providesAdjointDerivatives")]
+    provides_adjoint_derivatives: bool,
+    #[serde(rename = "@providesPerElementDependencies")]
+    provides_per_element_dependencies: bool,
+}
+
+impl InterfaceCommon {
+    fn of<M: Model>() -> Self {
+        Self {
+            model_identifier: M::IDENTIFIER,
+            needs_execution_tool: false,
+            can_be_instantiated_only_once_per_process: false,
+            can_get_and_set_fmu_state: true,
+            can_serialize_fmu_state: true,
+            provides_directional_derivatives: false,
+            provides_adjoint_derivatives: false,
+            provides_per_element_dependencies: false,
+        }
+    }
+}
+
+#[derive(Serialize)]
+struct ModelExchange {
+    #[serde(flatten)]
+    common: InterfaceCommon,
+    #[serde(rename = "@needsCompletedIntegratorStep")]
+    needs_completed_integrator_step: bool,
+    #[serde(rename = "@providesEvaluateDiscreteStates")]
+    provides_evaluate_discrete_states: bool,
+}
+
+#[derive(Serialize)]
+struct CoSimulation {
+    #[serde(flatten)]
+    common: InterfaceCommon,
+    #[serde(rename = "@canHandleVariableCommunicationStepSize")]
+    can_handle_variable_communication_step_size: bool,
+    #[serde(rename = "@maxOutputDerivativeOrder")]
+    max_output_derivative_order: u32,
+    #[serde(rename = "@providesIntermediateUpdate")]
+    provides_intermediate_update: bool,
+    #[serde(rename = "@mightReturnEarlyFromDoStep")]
+    might_return_early_from_do_step: bool,
+    #[serde(rename = "@canReturnEarlyAfterIntermediateUpdate")]
+    can_return_early_after_intermediate_update: bool,
+    #[serde(rename = "@hasEventMode")]
+    has_event_mode: bool,
+    #[serde(rename = "@providesEvaluateDiscreteStates")]
+    provides_evaluate_discrete_states: bool,
+}
+
+#[derive(Serialize)]
+struct UnitDefinitions {
+    #[serde(rename = "Unit")]
+    units: Vec<UnitXml>,
+}
+
+#[derive(Serialize)]
+struct UnitXml {
+    #[serde(rename = "@name")]
+    name: &'static str,
+    #[serde(rename = "BaseUnit")]
+    base_unit: BaseUnit,
+    #[serde(rename = "DisplayUnit")]
+    display_units: Vec<DisplayUnitXml>,
+}
+
+#[derive(Serialize)]
+struct BaseUnit {
+    #[serde(rename = "@kg", skip_serializing_if = "Option::is_none")]
+    kg: Option<i32>,
+    #[serde(rename = "@m", skip_serializing_if = "Option::is_none")]
+    m: Option<i32>,
+    #[serde(rename = "@s", skip_serializing_if = "Option::is_none")]
+    s: Option<i32>,
+    #[serde(rename = "@K", skip_serializing_if = "Option::is_none")]
+    k: Option<i32>,
+    #[serde(rename = "@rad", skip_serializing_if = "Option::is_none")]
+    rad: Option<i32>,
+}
+
+#[derive(Serialize)]
+struct DisplayUnitXml {
+    #[serde(rename = "@name")]
+    name: &'static str,
+    #[serde(rename = "@factor")]
+    factor: f64,
+    #[serde(rename = "@offset")]
+    offset: f64,
+}
+
+#[derive(Serialize)]
+struct LogCategories {
+    #[serde(rename = "Category")]
+    categories: Vec<CategoryXml>,
+}
+
+#[derive(Serialize)]
+struct CategoryXml {
+    #[serde(rename = "@name")]
+    name: &'static str,
+    #[serde(rename = "@description")]
+    description: &'static str,
+}
+
+#[derive(Serialize)]
+struct DefaultExperimentXml {
+    #[serde(rename = "@startTime")]
+    start_time: f64,
+    #[serde(rename = "@stopTime")]
+    stop_time: f64,
+    #[serde(rename = "@stepSize")]
+    step_size: f64,
+}
+
+#[derive(Serialize)]
+struct ModelVariables {
+    #[serde(rename = "$value")]
+    variables: Vec<VariableXml>,
+}
+
+/// The attributes every variable has (`fmi3AbstractVariable`).
+#[derive(Serialize)]
+struct Common {
+    #[serde(rename = "@name")]
+    name: String,
+    #[serde(rename = "@valueReference")]
+    value_reference: u32,
+    #[serde(rename = "@description")]
+    description: String,
+    #[serde(rename = "@causality")]
+    causality: &'static str,
+    #[serde(rename = "@variability")]
+    variability: &'static str,
+    #[serde(rename = "@initial", skip_serializing_if = "Option::is_none")]
+    initial: Option<&'static str>,
+}
+
+#[derive(Serialize)]
+struct StartXml {
+    #[serde(rename = "@value")]
+    value: &'static str,
+}
+
+#[derive(Serialize)]
+enum VariableXml {
+    Float64 {
+        #[serde(flatten)]
+        common: Common,
+        #[serde(rename = "@unit")]
+        unit: &'static str,
+        #[serde(rename = "@displayUnit", skip_serializing_if = "Option::is_none")]
+        display_unit: Option<&'static str>,
+        #[serde(rename = "@min", skip_serializing_if = "Option::is_none")]
+        min: Option<f64>,
+        #[serde(rename = "@max", skip_serializing_if = "Option::is_none")]
+        max: Option<f64>,
+        #[serde(rename = "@start", skip_serializing_if = "Option::is_none")]
+        start: Option<f64>,
+        /// For a state derivative: the value reference of its state.
+        #[serde(rename = "@derivative", skip_serializing_if = "Option::is_none")]
+        derivative: Option<u32>,
+    },
+    Boolean {
+        #[serde(flatten)]
+        common: Common,
+        #[serde(rename = "@start", skip_serializing_if = "Option::is_none")]
+        start: Option<bool>,
+    },
+    String {
+        #[serde(flatten)]
+        common: Common,
+        #[serde(rename = "Start", skip_serializing_if = "Option::is_none")]
+        start: Option<StartXml>,
+    },
+}
+
+#[derive(Serialize)]
+struct ModelStructure {
+    #[serde(rename = "Output")]
+    outputs: Vec<Unknown>,
+    #[serde(rename = "ContinuousStateDerivative")]
+    derivatives: Vec<Unknown>,
+    #[serde(rename = "InitialUnknown")]
+    initial_unknowns: Vec<Unknown>,
+}
+
+#[derive(Serialize)]
+struct Unknown {
+    #[serde(rename = "@valueReference")]
+    value_reference: u32,
+    #[serde(rename = "@dependencies", skip_serializing_if = "Option::is_none")]
+    dependencies: Option<String>,
+}
+
+fn nonzero(x: i32) -> Option<i32> {
+    (x != 0).then_some(x)
+}
+
+/// The unit definitions the table (and `time`, in s) uses, in [`units::UNITS`] order.
+fn unit_definitions<M>(table: &VariableTable<M>) -> Result<Vec<UnitXml>, String> {
+    let mut used = BTreeSet::from(["s"]);
+    for v in table.variables() {
+        if let Kind::Real { attrs, .. } = &v.kind {
+            let def =
+                units::find(attrs.unit).ok_or_else(|| format!("{}: unit {} is not defined", v.name, attrs.unit))?;
+            if let Some(d) = attrs.display_unit
+                && !def.display.iter().any(|x| x.name == d)
+            {
+                return Err(format!(
+                    "{}: display unit {d} is not defined for {}",
+                    v.name, attrs.unit
+                ));
+            }
+            used.insert(attrs.unit);
+        }
+    }
+    Ok(units::UNITS
+        .iter()
+        .filter(|u| used.contains(u.name))
+        .map(|u| UnitXml {
+            name: u.name,
+            base_unit: BaseUnit {
+                kg: nonzero(u.base[0]),
+                m: nonzero(u.base[1]),
+                s: nonzero(u.base[2]),
+                k: nonzero(u.base[3]),
+                rad: nonzero(u.base[4]),
+            },
+            display_units: u
+                .display
+                .iter()
+                .map(|d| DisplayUnitXml {
+                    name: d.name,
+                    factor: d.factor,
+                    offset: d.offset,
+                })
+                .collect(),
+        })
+        .collect())
+}
+
+/// A `dependencies` list of value references (FMI 3.0 names knowns by value
+/// reference), sorted; `time` appended where the scalar depends on it.
+fn dependencies<M>(table: &VariableTable<M>, refs: &[u32], on_time: bool) -> Result<String, String> {
+    let mut list = Vec::with_capacity(refs.len() + 1);
+    for &vr in refs {
+        if table.scalar(vr).is_none() {
+            return Err(format!("a dependency names value reference {vr}, which does not exist"));
+        }
+        list.push(vr);
+    }
+    if on_time {
+        list.push(time_value_reference(table));
+    }
+    list.sort_unstable();
+    list.dedup();
+    Ok(list.iter().map(|i| i.to_string()).collect::<Vec<_>>().join(" "))
+}
+
+fn model_variables<M>(table: &VariableTable<M>) -> Vec<VariableXml> {
+    let time = VariableXml::Float64 {
+        common: Common {
+            name: "time".to_owned(),
+            value_reference: time_value_reference(table),
+            description: "Simulation time, the independent variable".to_owned(),
+            causality: Causality::Independent.as_str(),
+            variability: "continuous",
+            initial: None,
+        },
+        unit: "s",
+        display_unit: None,
+        min: None,
+        max: None,
+        start: None,
+        derivative: None,
+    };
+    let scalars = table.scalars().iter().enumerate().map(|(vr, s)| {
+        let v = &table.variables()[s.variable];
+        let common = Common {
+            name: v.element_name(s.element),
+            value_reference: vr as u32,
+            description: if v.is_array() {
+                format!("{}, component {}", v.description, s.element + 1)
+            } else {
+                v.description.clone()
+            },
+            causality: v.causality.as_str(),
+            variability: v.variability.as_str(),
+            initial: v.initial.map(|i| i.as_str()),
+        };
+        match &v.kind {
+            Kind::Real { attrs, starts, .. } => VariableXml::Float64 {
+                common,
+                unit: attrs.unit,
+                display_unit: attrs.display_unit,
+                min: attrs.min,
+                max: attrs.max,
+                start: starts.get(s.element).copied(),
+                derivative: s.derivative_of,
+            },
+            Kind::Boolean { start, .. } => VariableXml::Boolean { common, start: *start },
+            Kind::String { start, .. } => VariableXml::String {
+                common,
+                start: start.map(|value| StartXml { value }),
+            },
+        }
+    });
+    std::iter::once(time).chain(scalars).collect()
+}
+
+fn render<M: Model>(table: &VariableTable<M>) -> Result<String, String> {
+    let mut outputs = Vec::new();
+    let mut initial_unknowns = Vec::new();
+    for (vr, s) in table.scalars().iter().enumerate() {
+        let vr = vr as u32;
+        if table.variables()[s.variable].causality == Causality::Output {
+            outputs.push(Unknown {
+                value_reference: vr,
+                dependencies: Some(dependencies(table, &s.depends_on, s.depends_on_time)?),
+            });
+        }
+        if table.is_initial_unknown(vr) {
+            initial_unknowns.push(Unknown {
+                value_reference: vr,
+                dependencies: s
+                    .initial_depends_on
+                    .as_deref()
+                    .map(|d| dependencies(table, d, false))
+                    .transpose()?,
+            });
+        }
+    }
+    let derivatives = table
+        .continuous_states()
+        .iter()
+        .map(|p| {
+            Ok(Unknown {
+                value_reference: p.derivative,
+                dependencies: Some(dependencies(
+                    table,
+                    &table.scalars()[p.derivative as usize].depends_on,
+                    false,
+                )?),
+            })
+        })
+        .collect::<Result<Vec<_>, String>>()?;
+    let model_exchange = (!derivatives.is_empty()).then(|| ModelExchange {
+        common: InterfaceCommon::of::<M>(),
+        needs_completed_integrator_step: false,
+        provides_evaluate_discrete_states: false,
+    });
+    let experiment = M::default_experiment();
+    let root = Root {
+        fmi_version: "3.0",
+        model_name: M::IDENTIFIER,
+        instantiation_token: GUID_PLACEHOLDER.to_owned(),
+        description: M::DESCRIPTION,
+        author: "hexa-airship developers",
+        version: env!("CARGO_PKG_VERSION"),
+        license: "MIT OR Apache-2.0",
+        generation_tool: format!("hexa_airship {}", env!("CARGO_PKG_VERSION")),
+        generation_date_and_time: GENERATION_DATE,
+        variable_naming_convention: "structured",
+        model_exchange,
+        co_simulation: CoSimulation {
+            common: InterfaceCommon::of::<M>(),
+            can_handle_variable_communication_step_size: true,
+            max_output_derivative_order: 0,
+            provides_intermediate_update: false,
+            might_return_early_from_do_step: false,
+            can_return_early_after_intermediate_update: false,
+            has_event_mode: false,
+            provides_evaluate_discrete_states: false,
+        },
+        unit_definitions: UnitDefinitions {
+            units: unit_definitions(table)?,
+        },
+        log_categories: LogCategories {
+            categories: CATEGORIES
+                .iter()
+                .map(|c| CategoryXml {
+                    name: c.name,
+                    description: c.description,
+                })
+                .collect(),
+        },
+        default_experiment: DefaultExperimentXml {
+            start_time: experiment.start_time_s,
+            stop_time: experiment.stop_time_s,
+            step_size: experiment.step_size_s,
+        },
+        model_variables: ModelVariables {
+            variables: model_variables(table),
+        },
+        model_structure: ModelStructure {
+            outputs,
+            derivatives,
+            initial_unknowns,
+        },
+    };
+    let mut body = String::new();
+    let mut serializer = quick_xml::se::Serializer::new(&mut body);
+    serializer.indent(' ', 2);
+    root.serialize(serializer)
+        .map_err(|e| format!("cannot write the FMI 3.0 model description of {}: {e}", M::IDENTIFIER))?;
+    Ok(format!("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n{body}\n"))
+}
+
+#[cfg(test)]
+#[allow(clippy::unwrap_used)]
+mod tests {
+    use super::*;
+    use crate::fmi::fmi2::Fmi2Description;
+    use crate::fmi::{ControllerFmu, PlantFmu};
+
+    #[test]
+    fn derivatives_name_their_states_and_controller_outputs_depend_on_time() {
+        let table = PlantFmu::build_table().unwrap();
+        let xml = Fmi3Description::of::<PlantFmu>(&table).unwrap().xml;
+        for p in table.continuous_states() {
+            let name = table.scalar_name(p.derivative).unwrap();
+            let element = format!("name=\"{name}\" valueReference=\"{}\"", p.derivative);
+            let line = xml.lines().find(|l| l.contains(&element)).unwrap();
+            assert!(line.contains(&format!("derivative=\"{}\"", p.state)), "{line}");
+        }
+        assert!(xml.contains("<ModelExchange "));
+        let table = ControllerFmu::build_table().unwrap();
+        let xml = Fmi3Description::of::<ControllerFmu>(&table).unwrap().xml;
+        let time = time_value_reference(&table).to_string();
+        let omega_cmd = table.value_reference("omega_cmd[1]").unwrap();
+        let line = xml
+            .lines()
+            .find(|l| l.contains(&format!("<Output valueReference=\"{omega_cmd}\"")))
+            .unwrap();
+        assert!(
+            line.split('"').any(|field| field.split(' ').any(|vr| vr == time)),
+            "{line}"
+        );
+        assert!(!xml.contains("<ModelExchange "), "no model exchange without states");
+    }
+
+    #[test]
+    fn the_token_is_not_the_fmi2_guid() {
+        let table = PlantFmu::build_table().unwrap();
+        let fmi3 = Fmi3Description::of::<PlantFmu>(&table).unwrap();
+        let fmi2 = Fmi2Description::of::<PlantFmu>(&table).unwrap();
+        assert_ne!(
+            fmi3.token, fmi2.guid,
+            "a master must not load one version's XML with the other's binary entry"
+        );
+    }
+}

@@ -1,0 +1,78 @@
+//! The C types of the FMI 3.0 API, written by hand from
+//! `fmi3PlatformTypes.h` and `fmi3FunctionTypes.h` (so that building needs
+//! no bindgen).
+
+use crate::fmi::core::Status;
+use std::ffi::{c_char, c_void};
+
+/// `fmi3Instance`: the opaque instance pointer.
+pub type Fmi3InstanceHandle = *mut c_void;
+/// `fmi3InstanceEnvironment`: the host's pointer handed back to its callbacks.
+pub type Fmi3InstanceEnvironment = *mut c_void;
+/// `fmi3FMUState`: the opaque saved-state pointer.
+pub type Fmi3FmuState = *mut c_void;
+/// `fmi3ValueReference`.
+pub type Fmi3ValueReference = u32;
+/// `fmi3Boolean` (C99 `bool`).
+pub type Fmi3Boolean = bool;
+/// `fmi3String`.
+pub type Fmi3String = *const c_char;
+/// `fmi3Byte`.
+pub type Fmi3Byte = u8;
+/// `fmi3Binary`.
+pub type Fmi3Binary = *const Fmi3Byte;
+/// `fmi3Clock` (C99 `bool`).
+pub type Fmi3Clock = bool;
+
+/// `fmi3Status`.
+#[repr(C)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Fmi3Status {
+    /// fmi3OK
+    Ok = 0,
+    /// fmi3Warning
+    Warning = 1,
+    /// fmi3Discard
+    Discard = 2,
+    /// fmi3Error
+    Error = 3,
+    /// fmi3Fatal
+    Fatal = 4,
+}
+
+impl From<Status> for Fmi3Status {
+    fn from(status: Status) -> Self {
+        match status {
+            Status::Ok => Fmi3Status::Ok,
+            Status::Warning => Fmi3Status::Warning,
+            Status::Discard => Fmi3Status::Discard,
+            Status::Error => Fmi3Status::Error,
+            Status::Fatal => Fmi3Status::Fatal,
+        }
+    }
+}
+
+/// `fmi3DependencyKind` (a C enum).
+pub type Fmi3DependencyKind = std::ffi::c_int;
+/// `fmi3IntervalQualifier` (a C enum).
+pub type Fmi3IntervalQualifier = std::ffi::c_int;
+
+/// `fmi3LogMessageCallback`.
+pub type Fmi3LogMessageCallback = unsafe extern "C" fn(Fmi3InstanceEnvironment, Fmi3Status, Fmi3String, Fmi3String);
+
+/// `fmi3IntermediateUpdateCallback` (never called: no intermediate update).
+pub type Fmi3IntermediateUpdateCallback = unsafe extern "C" fn(
+    Fmi3InstanceEnvironment,
+    f64,
+    Fmi3Boolean,
+    Fmi3Boolean,
+    Fmi3Boolean,
+    Fmi3Boolean,
+    *mut Fmi3Boolean,
+    *mut f64,
+);
+
+/// `fmi3ClockUpdateCallback` (scheduled execution, not supported).
+pub type Fmi3ClockUpdateCallback = unsafe extern "C" fn(Fmi3InstanceEnvironment);
+/// `fmi3LockPreemptionCallback` / `fmi3UnlockPreemptionCallback`.
+pub type Fmi3PreemptionCallback = unsafe extern "C" fn();
