@@ -6,7 +6,9 @@
 //! with the value reference it has in FMI 2.0), not FMI 3.0 arrays; see
 //! the README ("Vectors in FMI 3.0") for why. FMI 3.0 requires exactly one
 //! independent variable: `time`, whose value reference follows the table's
-//! last scalar ([`time_value_reference`]).
+//! last scalar ([`time_value_reference`]). A variable's unit and display unit
+//! come from a `<Float64Type>` it names as its `declaredType` (the form the
+//! FMI 3.0 Reference FMUs use, and the one the Rust `fmi` crate 0.8.0 reads).
 
 use crate::fmi::core::hash::{GUID_PLACEHOLDER, stamp_guid};
 use crate::fmi::core::logging::CATEGORIES;
@@ -67,6 +69,8 @@ struct Root {
     co_simulation: CoSimulation,
     #[serde(rename = "UnitDefinitions")]
     unit_definitions: UnitDefinitions,
+    #[serde(rename = "TypeDefinitions")]
+    type_definitions: TypeDefinitions,
     #[serde(rename = "LogCategories")]
     log_categories: LogCategories,
     #[serde(rename = "DefaultExperiment")]
@@ -184,6 +188,51 @@ struct DisplayUnitXml {
 }
 
 #[derive(Serialize)]
+struct TypeDefinitions {
+    #[serde(rename = "Float64Type")]
+    types: Vec<Float64Type>,
+}
+
+/// A unit, with its display unit, as a type variables declare.
+#[derive(Serialize)]
+struct Float64Type {
+    #[serde(rename = "@name")]
+    name: String,
+    #[serde(rename = "@unit")]
+    unit: &'static str,
+    #[serde(rename = "@displayUnit", skip_serializing_if = "Option::is_none")]
+    display_unit: Option<&'static str>,
+}
+
+/// The name of the type of a unit and display unit.
+fn type_name(unit: &str, display_unit: Option<&str>) -> String {
+    match display_unit {
+        Some(display) => format!("{unit} ({display})"),
+        None => unit.to_owned(),
+    }
+}
+
+/// The types of every (unit, display unit) the table uses, and `time`'s.
+fn type_definitions<M>(table: &VariableTable<M>) -> TypeDefinitions {
+    let mut used = BTreeSet::from([("s", None)]);
+    for v in table.variables() {
+        if let Kind::Real { attrs, .. } = &v.kind {
+            used.insert((attrs.unit, attrs.display_unit));
+        }
+    }
+    TypeDefinitions {
+        types: used
+            .into_iter()
+            .map(|(unit, display_unit)| Float64Type {
+                name: type_name(unit, display_unit),
+                unit,
+                display_unit,
+            })
+            .collect(),
+    }
+}
+
+#[derive(Serialize)]
 struct LogCategories {
     #[serde(rename = "Category")]
     categories: Vec<CategoryXml>,
@@ -241,10 +290,9 @@ enum VariableXml {
     Float64 {
         #[serde(flatten)]
         common: Common,
-        #[serde(rename = "@unit")]
-        unit: &'static str,
-        #[serde(rename = "@displayUnit", skip_serializing_if = "Option::is_none")]
-        display_unit: Option<&'static str>,
+        /// The unit and display unit, by type ([`type_name`]).
+        #[serde(rename = "@declaredType")]
+        declared_type: String,
         #[serde(rename = "@min", skip_serializing_if = "Option::is_none")]
         min: Option<f64>,
         #[serde(rename = "@max", skip_serializing_if = "Option::is_none")]
@@ -362,8 +410,7 @@ fn model_variables<M>(table: &VariableTable<M>) -> Vec<VariableXml> {
             variability: "continuous",
             initial: None,
         },
-        unit: "s",
-        display_unit: None,
+        declared_type: type_name("s", None),
         min: None,
         max: None,
         start: None,
@@ -386,8 +433,7 @@ fn model_variables<M>(table: &VariableTable<M>) -> Vec<VariableXml> {
         match &v.kind {
             Kind::Real { attrs, starts, .. } => VariableXml::Float64 {
                 common,
-                unit: attrs.unit,
-                display_unit: attrs.display_unit,
+                declared_type: type_name(attrs.unit, attrs.display_unit),
                 min: attrs.min,
                 max: attrs.max,
                 start: starts.get(s.element).copied(),
@@ -470,6 +516,7 @@ fn render<M: Model>(table: &VariableTable<M>) -> Result<String, String> {
         unit_definitions: UnitDefinitions {
             units: unit_definitions(table)?,
         },
+        type_definitions: type_definitions(table),
         log_categories: LogCategories {
             categories: CATEGORIES
                 .iter()
