@@ -1,6 +1,6 @@
 """ecos (through `ecospy`) flying the mission: the closed-loop FMU alone, and the
 plant + controller pair with the connections of `modelDescription/connections.json`.
-Variables are named `instance::variable`.
+Variables are named `instance::variable`; the FMUs are FMI 2.0 or 3.0.
 
 ecos steps every FMU, then passes outputs on (Jacobi): the pair flies with a
 one-step command delay (see `fmpy_masters`). `libecosc.so` needs `libtbb.so.12`
@@ -11,7 +11,7 @@ from __future__ import annotations
 from ecospy import EcosSimulation, EcosSimulationStructure
 
 from coupling import Coupling
-from nominal import CLOSED_LOOP, PLANT, POSITION, STEP_S, STOP_TIME_S, Trajectory, fmu_path, record_steps
+from nominal import CLOSED_LOOP, PLANT, POSITION, STEP_S, STOP_TIME_S, Trajectory, Version, fmu_path, record_steps
 
 
 def _fly(structure: EcosSimulationStructure, recorded: str) -> Trajectory:
@@ -38,10 +38,10 @@ def closed_loop() -> Trajectory:
     return _fly(structure, "airship")
 
 
-def pair(coupling: Coupling) -> Trajectory:
+def pair(coupling: Coupling, version: Version = Version.FMI2) -> Trajectory:
     structure = EcosSimulationStructure()
     for name, model in coupling.models.items():
-        structure.add_model(name, str(fmu_path(model)))
+        structure.add_model(name, str(fmu_path(model, version)))
     for c in coupling.connections:
         structure.make_real_connection(f"{c.from_instance}::{c.from_variable}", f"{c.to_instance}::{c.to_variable}")
     plant = next(name for name, model in coupling.models.items() if model == PLANT)

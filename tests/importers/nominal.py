@@ -5,6 +5,7 @@ the position trajectory all runs are compared by."""
 from __future__ import annotations
 
 import csv
+import enum
 import subprocess
 import time
 from collections.abc import Callable
@@ -15,6 +16,7 @@ import numpy as np
 
 ROOT = Path(__file__).resolve().parents[2]
 FMU_DIR = ROOT / "target" / "fmu"
+SSP_PATH = FMU_DIR / "HexaAirship.ssp"
 MISSION_BIN = ROOT / "target" / "release" / "airship_mission"
 PLANT, CONTROLLER, CLOSED_LOOP = "HexaAirshipPlant", "HexaAirshipController", "HexaAirship"
 
@@ -31,8 +33,32 @@ def grid_time_s(k: int) -> float:
     return k / 1000
 
 
-def fmu_path(model: str) -> Path:
-    return FMU_DIR / f"{model}.fmu"
+class Version(enum.Enum):
+    """The FMI version of an archive: FMI 2.0 in target/fmu/, FMI 3.0 in target/fmu/fmi3/."""
+
+    FMI2 = "FMI 2.0"
+    FMI3 = "FMI 3.0"
+
+
+def fmu_path(model: str, version: Version = Version.FMI2) -> Path:
+    return (FMU_DIR if version is Version.FMI2 else FMU_DIR / "fmi3") / f"{model}.fmu"
+
+
+@dataclass(frozen=True)
+class Ambient:
+    """The plant's ambient (its parameters T_amb, p_amb)."""
+
+    temperature_k: float
+    pressure_pa: float
+
+    def start_values(self) -> dict[str, float]:
+        return {"T_amb": self.temperature_k, "p_amb": self.pressure_pa}
+
+
+# The nominal ambient (the FMUs' start values) and the hot, thin corner of the
+# paper's uncertainty study (40 degC, 0.7739 atm; docs/model.md section 9).
+NOMINAL_AMBIENT = Ambient(293.15, 101_325.0)
+HOT_THIN_AMBIENT = Ambient(313.15, 78_418.0)
 
 
 @dataclass(frozen=True)
@@ -79,10 +105,11 @@ def timed(fly: Callable[[], Trajectory]) -> Run:
     return Run(trajectory, time.perf_counter() - start)
 
 
-def core_nominal_run() -> Trajectory:
+def core_nominal_run(ambient: Ambient = NOMINAL_AMBIENT) -> Trajectory:
     """The core library's closed-loop run of the nominal mission (`airship_mission` CSV)."""
+    arguments = ["--temperature-k", repr(ambient.temperature_k), "--pressure-pa", repr(ambient.pressure_pa)]
     out = subprocess.run(
-        [str(MISSION_BIN), "--output-interval-s", str(RECORD_INTERVAL_S)],
+        [str(MISSION_BIN), "--output-interval-s", str(RECORD_INTERVAL_S), *arguments],
         check=True,
         capture_output=True,
         text=True,

@@ -10,7 +10,7 @@ from __future__ import annotations
 import ecos_master
 from agreement import TIGHT_M, assert_mission_flown, assert_one_step_delay
 from coupling import Coupling
-from nominal import Trajectory
+from nominal import Trajectory, Version
 
 # The accumulated clock shifts the closed-loop FMU's RK4 segments by ulps: 7.5e-10 m measured.
 ACCUMULATED_CLOCK_M = 2e-9
@@ -36,4 +36,16 @@ def test_pair_equals_fmpy_in_the_delayed_order(
     assert same_order <= TIGHT_M
     delay = assert_one_step_delay(run, core)
     print(f"ecos pair vs core (one-step command delay): {delay:.3e} m")
+    assert_mission_flown(run)
+
+
+def test_fmi3_pair_equals_fmpy_in_the_delayed_order(
+    coupling: Coupling, core: Trajectory, fmpy_delayed_accumulated: Trajectory
+) -> None:
+    # The FMI 3.0 FMUs compute what the FMI 2.0 ones do: FMPy's FMI 2.0 loop is the reference.
+    run = ecos_master.pair(coupling, Version.FMI3)
+    same_order = run.largest_difference_m(fmpy_delayed_accumulated)
+    print(f"ecos FMI 3.0 pair vs FMPy delayed loop on ecos's clock: {same_order:.2e} m")
+    assert same_order <= TIGHT_M
+    assert_one_step_delay(run, core)
     assert_mission_flown(run)

@@ -1,16 +1,24 @@
-//! `fly_with_rust_fmi pair|closed-loop OUT.csv`: flies the nominal mission with
-//! the Rust `fmi` crate (FMI 2.0), writes the position CSV and prints the
-//! flight's wall time, s (for the cross-importer table).
+//! `fly_with_rust_fmi pair|closed-loop OUT.csv [fmi2|fmi3]`: flies the nominal
+//! mission with the Rust `fmi` crate (FMI 2.0 unless `fmi3` is given), writes
+//! the position CSV and prints the flight's wall time, s (for the
+//! cross-importer table).
 
-use hexa_airship_rust_fmi_importer::{flights, fmi2};
+use hexa_airship_rust_fmi_importer::flights::{self, Start};
+use hexa_airship_rust_fmi_importer::nominal::Version;
+use hexa_airship_rust_fmi_importer::{fmi2, fmi3};
 use std::process::ExitCode;
 use std::time::Instant;
 
-fn run(what: &str, out: &str) -> Result<f64, String> {
+fn run(what: &str, out: &str, version: &str) -> Result<f64, String> {
+    let (unit, version): (Start, Version) = match version {
+        "fmi2" => (fmi2::start, Version::Fmi2),
+        "fmi3" => (fmi3::start, Version::Fmi3),
+        _ => return Err(format!("unknown FMI version {version}: fmi2 | fmi3")),
+    };
     let start = Instant::now();
     let trajectory = match what {
-        "pair" => flights::pair(fmi2::start)?,
-        "closed-loop" => flights::closed_loop(fmi2::start)?,
+        "pair" => flights::pair(unit, version)?,
+        "closed-loop" => flights::closed_loop(unit, version)?,
         _ => return Err(format!("unknown flight {what}: pair | closed-loop")),
     };
     let seconds = start.elapsed().as_secs_f64();
@@ -20,11 +28,15 @@ fn run(what: &str, out: &str) -> Result<f64, String> {
 
 fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
-    let [what, out] = args.as_slice() else {
-        eprintln!("usage: fly_with_rust_fmi pair|closed-loop OUT.csv");
-        return ExitCode::FAILURE;
+    let (what, out, version) = match args.as_slice() {
+        [what, out] => (what, out, "fmi2"),
+        [what, out, version] => (what, out, version.as_str()),
+        _ => {
+            eprintln!("usage: fly_with_rust_fmi pair|closed-loop OUT.csv [fmi2|fmi3]");
+            return ExitCode::FAILURE;
+        }
     };
-    match run(what, out) {
+    match run(what, out, version) {
         Ok(seconds) => {
             println!("{seconds}");
             ExitCode::SUCCESS

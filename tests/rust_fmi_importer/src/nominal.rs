@@ -24,9 +24,23 @@ fn repository() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../..")
 }
 
-/// `target/fmu/<model>.fmu` (built by `make fmus`).
-pub fn fmu_path(model: &str) -> PathBuf {
-    repository().join("target/fmu").join(format!("{model}.fmu"))
+/// The FMI version of an archive.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Version {
+    /// `target/fmu/<model>.fmu`.
+    Fmi2,
+    /// `target/fmu/fmi3/<model>.fmu`.
+    Fmi3,
+}
+
+/// The archive of `model` for `version` (built by `make fmus`).
+pub fn fmu_path(model: &str, version: Version) -> PathBuf {
+    let directory = repository().join("target/fmu");
+    match version {
+        Version::Fmi2 => directory,
+        Version::Fmi3 => directory.join("fmi3"),
+    }
+    .join(format!("{model}.fmu"))
 }
 
 /// Position of B in S_G (m) at the record instants, s.

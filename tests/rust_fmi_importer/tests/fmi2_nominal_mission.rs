@@ -3,6 +3,7 @@
 //! core library's run (`airship_mission`). The pair is coupled in feedthrough
 //! order, the closed-loop FMU's own, so the tolerance is tight.
 
+use hexa_airship_rust_fmi_importer::nominal::Version;
 use hexa_airship_rust_fmi_importer::{flights, fmi2, nominal};
 
 /// Tight agreement: the same coupling order as the core's closed loop.
@@ -11,7 +12,7 @@ const TIGHT_M: f64 = 1e-12;
 #[test]
 fn closed_loop_fmu_equals_the_core_run() {
     let core = nominal::core_nominal_run().expect("core run");
-    let fmu = flights::closed_loop(fmi2::start).expect("closed-loop flight");
+    let fmu = flights::closed_loop(fmi2::start, Version::Fmi2).expect("closed-loop flight");
     assert_eq!(fmu.time_s.len(), 15_001);
     let difference = fmu.largest_difference_m(&core);
     println!("rust-fmi FMI 2.0 closed loop vs core: {difference:e} m");
@@ -21,7 +22,7 @@ fn closed_loop_fmu_equals_the_core_run() {
 #[test]
 fn plant_and_controller_pair_equals_the_core_run() {
     let core = nominal::core_nominal_run().expect("core run");
-    let pair = flights::pair(fmi2::start).expect("pair flight");
+    let pair = flights::pair(fmi2::start, Version::Fmi2).expect("pair flight");
     let difference = pair.largest_difference_m(&core);
     println!("rust-fmi FMI 2.0 pair (feedthrough order) vs core: {difference:e} m");
     assert!(difference <= TIGHT_M, "{difference:e} m");
