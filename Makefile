@@ -29,7 +29,8 @@ uq: fmus venv
 ## test: every check and every test.
 test: lint rust-test python-test importer-test
 
-## fmus: the three FMI 2.0 co-simulation FMUs in target/fmu/ (portable binary).
+## fmus: the three FMUs, FMI 2.0 in target/fmu/ and FMI 3.0 in target/fmu/fmi3/ (the plant
+## also model exchange), and the SSP of the pair, target/fmu/HexaAirship.ssp (portable binary).
 fmus: build-tools
 	$(CARGO) build --locked --release -p hexa_airship -p hexa_airship_packaging
 	PATH="$(abspath $(BUILD_VENV))/bin:$$PATH" $(CARGO) zigbuild --locked --release --lib -p hexa_airship --target $(PORTABLE_TARGET)
@@ -43,7 +44,7 @@ $(BUILD_VENV)/.installed: tools/build-requirements.txt
 	$(BUILD_VENV)/bin/pip install --quiet --disable-pip-version-check --requirement tools/build-requirements.txt
 	touch $@
 
-## descriptions: regenerate the committed modelDescription/ files.
+## descriptions: regenerate the committed modelDescription/ files (FMI 2.0, FMI 3.0, SSP).
 descriptions:
 	$(CARGO) run --locked --release -p hexa_airship_packaging -- write-descriptions modelDescription
 
@@ -58,8 +59,9 @@ $(VENV)/.installed: python/requirements.txt
 python-test: fmus venv
 	$(PYTHON) -m pytest tests/python -q -p no:cacheprovider
 
-## importer-test: the FMUs in libcosim, ecos, the fmucontainer and the Rust `fmi`
-## crate, against the core library's run; the portable binary's glibc needs.
+## importer-test: the FMUs (FMI 2.0 and 3.0, co-simulation and model exchange) and the
+## SSP in FMPy, libcosim, ecos, the fmucontainer and the Rust `fmi` crate, against the
+## core library's run; both checkers on the new FMUs; the portable binary's glibc needs.
 importer-test: fmus venv rust-fmi-test
 	$(ECOS_ENV) $(PYTHON) -m pytest tests/importers -q -p no:cacheprovider
 

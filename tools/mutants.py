@@ -135,6 +135,62 @@ MUTATIONS = [
         ".or(Some(Matrix6x4::zeros()))",
         (cargo("--lib", "allocation"),),
     ),
+    Mutation(
+        "ME/FMI3/SSP: a drifted quaternion is evaluated",
+        "src/fmi/models/plant.rs",
+        "if !((1.0 - QUATERNION_NORM_TOLERANCE)..=(1.0 + QUATERNION_NORM_TOLERANCE)).contains(&norm) {",
+        "if false {",
+        (cargo("--test", "fmi_model_exchange", "drifted"),),
+    ),
+    Mutation(
+        "ME/FMI3/SSP: the output q is not renormalised",
+        "src/fmi/models/blocks.rs",
+        "s(m).quaternion().normalize().coords[i]",
+        "s(m).quaternion().coords[i]",
+        (cargo("--test", "fmi_model_exchange", "drifted"),),
+    ),
+    Mutation(
+        "ME/FMI3/SSP: the roll acceleration declared without its disturbance torque",
+        "src/fmi/models/plant.rs",
+        "&force, &torque[..1]]),",
+        "&force, &torque[..0]]),",
+        (cargo("--test", "fmi_model_exchange", "dependencies"),),
+    ),
+    Mutation(
+        "ME/FMI3/SSP: FMI 3.0 state table lets fmi3DoStep through in Event Mode",
+        "src/fmi/fmi3/state_table.rs",
+        "Call::DoStep => STEP,",
+        "Call::DoStep => STEP | EVENT,",
+        (cargo("--lib", "fmi3::state_table"),),
+    ),
+    Mutation(
+        "ME/FMI3/SSP: fmi3SetFloat64 writes time",
+        "src/fmi/fmi3/entry.rs",
+        "if vrs.contains(&inst.time_value_reference) {",
+        "if false {",
+        (cargo("--lib", "fmi3::entry"), pytest("tests/importers/test_fmi3.py", "-k", "independent")),
+    ),
+    Mutation(
+        "ME/FMI3/SSP: a discarded FMI 3.0 step does not ask to terminate",
+        "src/fmi/fmi3/entry.rs",
+        "terminate_simulation.write(inst.inner.wants_to_terminate());",
+        "terminate_simulation.write(false);",
+        (pytest("tests/importers/test_fmi3.py", "-k", "divergence"),),
+    ),
+    Mutation(
+        "ME/FMI3/SSP: an FMI 2.0 model-exchange instance leaves initialization for step mode",
+        "src/fmi/fmi2/entry.rs",
+        "                ModelState::EventMode\n            } else {",
+        "                ModelState::StepMode\n            } else {",
+        (pytest("tests/importers/test_model_exchange.py", "-k", "cvode_converges and FMI2"),),
+    ),
+    Mutation(
+        "ME/FMI3/SSP: an SSP connection without its start element",
+        "src/fmi/ssp.rs",
+        "start_element: instance_name(c.from_model),",
+        'start_element: "",',
+        (cargo("--lib", "ssp::"),),
+    ),
 ]
 
 

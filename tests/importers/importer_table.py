@@ -20,9 +20,11 @@ import container_master
 import ecos_master
 import fmpy_masters
 import libcosim_master
+import me_masters
+import ssp_masters
 from coupling import pair
-from fmpy_masters import Clock, Order
-from nominal import CLOSED_LOOP, ROOT, Run, Trajectory, core_nominal_run, timed
+from fmpy_masters import Clock, Order, Start
+from nominal import CLOSED_LOOP, ROOT, SSP_PATH, Run, Trajectory, Version, core_nominal_run, timed
 
 REPEATS = 3
 RUST_FLY = ROOT / "target" / "importer" / "fly_with_rust_fmi"
@@ -41,10 +43,11 @@ class Row:
     same_order: Trajectory | None  # FMPy in the same order and clock, where it differs from the core run
 
 
-def rust_fmi(flight: str) -> Run:
+def rust_fmi(flight: str, version: str = "fmi2") -> Run:
     with tempfile.TemporaryDirectory() as tmp:
         csv = Path(tmp) / "run.csv"
-        seconds = float(subprocess.run([str(RUST_FLY), flight, str(csv)], check=True, capture_output=True).stdout)
+        command = [str(RUST_FLY), flight, str(csv), version]
+        seconds = float(subprocess.run(command, check=True, capture_output=True).stdout)
         data = np.loadtxt(csv, delimiter=",", skiprows=1)
     return Run(Trajectory(time_s=data[:, 0], position_m=data[:, 1:4]), seconds)
 
@@ -59,7 +62,9 @@ def rows(directory: Path) -> list[Row]:
     delayed = fmpy_masters.stepped(coupling, Order.DELAYED, Clock.GRID)
     delayed_ecos = fmpy_masters.stepped(coupling, Order.DELAYED, Clock.ACCUMULATED)
     alone_ecos = fmpy_masters.stepped(fmpy_masters.alone(CLOSED_LOOP), Order.DELAYED, Clock.ACCUMULATED)
-    fmi2 = "FMI 2.0 CS"
+    zero_start = fmpy_masters.stepped(coupling, Order.DELAYED, Clock.ACCUMULATED, start=Start.ZERO)
+    fmi2, fmi3 = "FMI 2.0 CS", "FMI 3.0 CS"
+    ssp = "SSP 1.0 (FMI 2.0 CS)"
     return [
         Row(
             "FMPy 0.3.32 `simulate_fmu`",
@@ -106,6 +111,64 @@ def rows(directory: Path) -> list[Row]:
         Row("Rust `fmi` crate 0.8.0", fmi2, PAIR, FEEDTHROUGH, lambda: rust_fmi("pair"), None),
         Row(
             "fmucontainer 2.0, run by FMPy", fmi2 + " (container)", PAIR, DELAYED, lambda: container(directory), delayed
+        ),
+        Row(
+            "FMPy 0.3.32 `simulate_fmu`",
+            fmi3,
+            "HexaAirship",
+            "- (10 ms steps)",
+            lambda: timed(lambda: fmpy_masters.closed_loop(Version.FMI3)),
+            None,
+        ),
+        Row(
+            "FMPy 0.3.32 loop (`FMU3Slave`)",
+            fmi3,
+            PAIR,
+            FEEDTHROUGH,
+            lambda: timed(lambda: fmpy_masters.stepped(coupling, Order.FEEDTHROUGH, version=Version.FMI3)),
+            None,
+        ),
+        Row(
+            "FMPy 0.3.32 CVode (rtol 1e-8, `me_masters.py`)",
+            "FMI 3.0 ME plant + CS controller",
+            PAIR,
+            FEEDTHROUGH + ", CVode reset at every 1 ms sample",
+            lambda: timed(lambda: me_masters.closed_loop_cvode(coupling, Version.FMI3, 1e-8)),
+            None,
+        ),
+        Row(
+            "ecos (ecospy 0.7.2)",
+            fmi3,
+            PAIR,
+            DELAYED + ", clock t += 1 ms",
+            lambda: timed(lambda: ecos_master.pair(coupling, Version.FMI3)),
+            delayed_ecos,
+        ),
+        Row("Rust `fmi` crate 0.8.0", fmi3, "HexaAirship", "-", lambda: rust_fmi("closed-loop", "fmi3"), None),
+        Row("Rust `fmi` crate 0.8.0", fmi3, PAIR, FEEDTHROUGH, lambda: rust_fmi("pair", "fmi3"), None),
+        Row(
+            "FMPy 0.3.32 `simulate_ssp`",
+            ssp,
+            "HexaAirship.ssp",
+            DELAYED + ", inputs 0 over the first step, clock t += 1 ms",
+            lambda: timed(lambda: ssp_masters.fmpy(SSP_PATH)),
+            zero_start,
+        ),
+        Row(
+            "libcosim (libcosimpy 0.0.6)",
+            ssp,
+            "HexaAirship.ssp",
+            DELAYED,
+            lambda: timed(lambda: ssp_masters.libcosim(SSP_PATH)),
+            delayed,
+        ),
+        Row(
+            'ecos (ecospy 0.7.2), `parameter_set="ambient"`',
+            ssp,
+            "HexaAirship.ssp",
+            DELAYED + ", clock t += 1 ms",
+            lambda: timed(lambda: ssp_masters.ecos(SSP_PATH)[0]),
+            delayed_ecos,
         ),
     ]
 

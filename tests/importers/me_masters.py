@@ -29,7 +29,8 @@ SCHEDULE = [
     (1.0, [0.03, -0.03, 0.03, -0.03, 0.03, -0.03]),
     (3.0, [0.02, 0.01, -0.01, -0.02, -0.01, 0.01]),
 ]
-RECORDED = [*POSITION, "psi"]
+QUATERNION_STATE = [f"q_state[{i}]" for i in (1, 2, 3, 4)]
+RECORDED = [*POSITION, "psi", *QUATERNION_STATE]
 
 
 def hover_rad_s() -> float:
@@ -109,6 +110,12 @@ def largest_position_difference_m(a: np.ndarray, b: np.ndarray) -> float:
     common, i, j = np.intersect1d(ka, kb, return_indices=True)
     assert len(common) >= len(kb) // 2 and common[-1] == round(OPEN_LOOP_S / STEP_S)
     return max(float(np.max(np.abs(a[n][i] - b[n][j]))) for n in POSITION)
+
+
+def largest_norm_drift(result: np.ndarray) -> float:
+    """The largest | |q_state| - 1 | of a model-exchange run."""
+    norm = np.sqrt(sum(result[n] ** 2 for n in QUATERNION_STATE))
+    return float(np.max(np.abs(norm - 1.0)))
 
 
 def closed_loop_cvode(coupling: Coupling, version: Version, relative_tolerance: float) -> Trajectory:

@@ -9,15 +9,17 @@ its declared range, the evaluation is discarded."""
 from __future__ import annotations
 
 import math
-from ctypes import c_double
+from ctypes import c_double, c_int, c_size_t, c_void_p
 
 import pytest
+from fmpy import extract, read_model_description
+from fmpy.fmi2 import FMU2Model, FMU2Slave
 
 import me_masters
 from agreement import assert_mission_flown
 from coupling import Coupling
 from fmi3_instance import DISCARD, Fmu3, status_of
-from nominal import PLANT, Trajectory, Version
+from nominal import PLANT, Trajectory, Version, fmu_path
 
 VERSIONS = [Version.FMI2, Version.FMI3]
 
@@ -25,8 +27,11 @@ VERSIONS = [Version.FMI2, Version.FMI3]
 @pytest.mark.parametrize("version", VERSIONS)
 def test_cvode_converges_to_the_co_simulation_plant(version: Version) -> None:
     reference = me_masters.open_loop_co_simulation(version)
-    loose = me_masters.largest_position_difference_m(me_masters.open_loop_cvode(version, 1e-6), reference)
+    loose_run = me_masters.open_loop_cvode(version, 1e-6)
+    loose = me_masters.largest_position_difference_m(loose_run, reference)
     tight = me_masters.largest_position_difference_m(me_masters.open_loop_cvode(version, 1e-10), reference)
+    # A correct integration keeps |q_state| far inside its declared 1 +- 0.1 (measured 8.8e-6 at rtol 1e-6).
+    assert me_masters.largest_norm_drift(loose_run) < 1e-4
     print(f"{version.value} ME, CVode vs co-simulation (RK4 1 ms), 10 s: rtol 1e-6 {loose:.2e} m, 1e-10 {tight:.2e} m")
     # Measured: 3.0e-5 m and 9.7e-9 m; the plant moved 0.7 m and turned 33 degrees.
     assert tight < 5e-8
@@ -39,7 +44,9 @@ def test_cvode_converges_to_the_co_simulation_plant(version: Version) -> None:
 def test_fmpy_euler_converges_at_first_order(version: Version) -> None:
     reference = me_masters.open_loop_co_simulation(version)
     coarse = me_masters.largest_position_difference_m(me_masters.open_loop_euler(version, 4e-4), reference)
-    fine = me_masters.largest_position_difference_m(me_masters.open_loop_euler(version, 2e-4), reference)
+    fine_run = me_masters.open_loop_euler(version, 2e-4)
+    fine = me_masters.largest_position_difference_m(fine_run, reference)
+    assert me_masters.largest_norm_drift(fine_run) < 1e-5  # measured 1.2e-6
     print(f"{version.value} ME, FMPy Euler vs co-simulation, 10 s: h 0.4 ms {coarse:.2e} m, 0.2 ms {fine:.2e} m")
     # Halving the step halves the error (measured 5.0e-5 m at 0.2 ms).
     assert 1.9 < coarse / fine < 2.1
@@ -87,3 +94,32 @@ def test_a_drifted_quaternion_is_renormalised_and_discarded_past_its_range() -> 
     assert any(s == DISCARD and "q_state" in m and "norm 1.2" in m for s, _, m in fmu.messages), fmu.messages
     fmu.fmu.terminate()
     fmu.free()
+
+
+def test_functions_of_the_other_interface_are_refused() -> None:
+    path = str(fmu_path(PLANT))
+    description = read_model_description(path)
+    arguments = {"guid": description.guid, "unzipDirectory": extract(path), "modelIdentifier": PLANT}
+    slave = FMU2Slave(instanceName="cs", **arguments)
+    slave.instantiate()
+    slave.setupExperiment(startTime=0.0)
+    slave.enterInitializationMode()
+    get_derivatives = slave.dll.fmi2GetDerivatives
+    get_derivatives.argtypes, get_derivatives.restype = [c_void_p, c_void_p, c_size_t], c_int
+    dx = (c_double * 19)()
+    assert get_derivatives(slave.component, dx, 19) == 3, "a co-simulation instance has no derivatives"
+    slave.freeInstance()
+    model = FMU2Model(instanceName="me", **arguments)
+    model.instantiate()
+    model.setupExperiment(startTime=0.0)
+    model.enterInitializationMode()
+    model.exitInitializationMode()
+    assert status_of(model.terminate) == 0
+    model.reset()
+    model.setupExperiment(startTime=0.0)
+    model.enterInitializationMode()
+    model.exitInitializationMode()
+    do_step = model.dll.fmi2DoStep
+    do_step.argtypes, do_step.restype = [c_void_p, c_double, c_double, c_int], c_int
+    assert do_step(model.component, 0.0, 0.01, 1) == 3, "a model-exchange instance cannot step"
+    model.freeInstance()

@@ -76,10 +76,14 @@ pub(super) fn serve(
             Interface::CoSimulation
         };
         if ![Interface::Both, interface].contains(&call.interface()) {
-            return instance.inner.fail(&format!(
-                "{}: not available to an instance for {interface:?}",
-                call.name()
-            ));
+            let kind = if instance.model_exchange {
+                "model-exchange"
+            } else {
+                "co-simulation"
+            };
+            return instance
+                .inner
+                .fail(&format!("{}: not available to a {kind} instance", call.name()));
         }
         body(instance)
     }));
