@@ -19,10 +19,14 @@
     clippy::unimplemented
 )]
 
+#[allow(unsafe_code)] // C arrays, strings and FMU-state handles
+mod c_abi;
 pub mod core;
 pub mod documents;
 pub mod fmi2;
+pub mod fmi3;
 pub mod models;
+pub mod ssp;
 
 pub use documents::{ModelDocument, model_documents};
 pub use models::{ClosedLoopFmu, ControllerFmu, PlantFmu};

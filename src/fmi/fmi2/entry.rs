@@ -12,43 +12,32 @@
 
 use super::logger;
 use super::model_description::Fmi2Description;
-use super::state_table::Call;
+use super::state_table::{Call, Interface};
 use super::types::*;
+use crate::fmi::c_abi::{OwnedStates, guarded, install_panic_hook, panic_message, slice, slice_mut, strings};
 use crate::fmi::core::logging::CATEGORIES;
 use crate::fmi::core::{Category, CoSimulation, Instance, Logger, ModelState, Session, StateHandle, Status};
 use crate::fmi::models::registry::{Visitor, for_each_model};
 use std::any::Any;
-use std::cell::Cell;
-use std::collections::HashSet;
 use std::ffi::{CStr, CString, c_char, c_int};
-use std::panic::{AssertUnwindSafe, catch_unwind};
-use std::sync::{Arc, Once};
+use std::panic::catch_unwind;
+use std::sync::Arc;
 
 /// What the master's `fmi2Component` points to.
 pub struct Fmi2Instance {
-    inner: Box<dyn Instance>,
+    pub(super) inner: Box<dyn Instance>,
     /// The strings of the last `fmi2GetString`, valid until the next call.
     strings: Vec<CString>,
-    /// The FMU states this instance handed out and the master has not freed:
-    /// a handle is used only if it is one of these, and `fmi2FreeInstance`
-    /// frees those left.
-    states: HashSet<usize>,
-}
-
-impl Drop for Fmi2Instance {
-    fn drop(&mut self) {
-        for address in self.states.drain() {
-            // SAFETY: every address in `states` is a live Box<StateHandle>
-            // made by `store_state` and not yet freed.
-            drop(unsafe { Box::from_raw(address as *mut StateHandle) });
-        }
-    }
+    /// The FMU states this instance handed out and the master has not freed.
+    states: OwnedStates,
+    /// Instantiated as `fmi2ModelExchange` (else co-simulation).
+    pub(super) model_exchange: bool,
 }
 
 impl Fmi2Instance {
     /// Refuses a count of values larger than the model has variables, before
     /// any memory is touched or allocated for it.
-    fn check_count(&mut self, call: Call, n: usize) -> Result<(), Status> {
+    pub(super) fn check_count(&mut self, call: Call, n: usize) -> Result<(), Status> {
         let count = self.inner.value_count();
         if n > count {
             return Err(self.inner.fail(&format!(
@@ -66,80 +55,27 @@ impl Fmi2Instance {
         if handle.is_null() {
             return Err(null(self, call, "FMUstate"));
         }
-        if !self.states.contains(&(handle as usize)) {
-            return Err(self.inner.fail(&format!(
-                "{}: FMUstate is not a live state of this instance (freed already, or another's)",
-                call.name()
-            )));
-        }
-        // SAFETY: the address is in `states`: a live Box<StateHandle> of ours.
-        let snapshot: &(dyn Any + Send) = unsafe { &*(handle as *const StateHandle) }.as_ref();
-        Ok(snapshot)
+        self.states
+            .get(handle)
+            .map_err(|why| self.inner.fail(&format!("{}: FMUstate {why}", call.name())))
     }
 
-    /// Stores `state` behind `*out`: in place of the state there if it is one
-    /// of ours, as a new one if `*out` is null.
+    /// Stores `state` behind `*out` (see [`OwnedStates::store`]).
     ///
     /// # Safety
-    /// `out` is non-null and writable.
+    /// `out` is non-null, readable and writable.
     unsafe fn store_state(&mut self, call: Call, out: *mut Fmi2FmuState, state: StateHandle) -> Status {
-        // SAFETY: writable by the caller's contract.
-        let previous = unsafe { *out };
-        if !previous.is_null() {
-            if !self.states.remove(&(previous as usize)) {
-                return self.inner.fail(&format!(
-                    "{}: *FMUstate is neither null nor a live state of this instance",
-                    call.name()
-                ));
-            }
-            // SAFETY: it was in `states`: a live Box<StateHandle> of ours.
-            drop(unsafe { Box::from_raw(previous as *mut StateHandle) });
+        // SAFETY: by the caller's contract.
+        match unsafe { self.states.store(out, state) } {
+            Ok(()) => Status::Ok,
+            Err(why) => self.inner.fail(&format!("{}: {why}", call.name())),
         }
-        let address = Box::into_raw(Box::new(state));
-        self.states.insert(address as usize);
-        // SAFETY: writable by the caller's contract.
-        unsafe { *out = address as Fmi2FmuState };
-        Status::Ok
     }
-}
-
-/// The text of a caught panic.
-fn panic_message(payload: &(dyn Any + Send)) -> &str {
-    payload
-        .downcast_ref::<&str>()
-        .copied()
-        .or_else(|| payload.downcast_ref::<String>().map(String::as_str))
-        .unwrap_or("no message")
-}
-
-thread_local! {
-    /// True while this thread serves an FMI call: a panic's message then goes
-    /// to the FMI logger (through the error the call returns), not to the
-    /// host's stderr. A `Cell<bool>` has no destructor, so no thread-exit
-    /// hook keeps the library loaded.
-    static IN_CALL: Cell<bool> = const { Cell::new(false) };
-}
-
-static PANIC_HOOK: Once = Once::new();
-
-/// The panic hook of this library's copy of std (a cdylib has its own): quiet
-/// inside FMI calls, whose panics are caught and logged; the usual message
-/// otherwise.
-fn quiet_inside_calls(info: &std::panic::PanicHookInfo<'_>) {
-    if !IN_CALL.with(Cell::get) {
-        eprintln!("{info}");
-    }
-}
-
-/// Installs [`quiet_inside_calls`] once per process (a function item: the
-/// hook's box holds nothing, so nothing leaks when the library is unloaded).
-fn install_panic_hook() {
-    PANIC_HOOK.call_once(|| std::panic::set_hook(Box::new(quiet_inside_calls)));
 }
 
 /// Serves `call` on the instance behind `c`: logs the call trace (if on),
 /// checks the state table, runs `body`, and turns a panic into an error.
-fn serve(
+pub(super) fn serve(
     c: Fmi2Component,
     call: Call,
     trace: impl FnOnce() -> String,
@@ -152,8 +88,7 @@ fn serve(
     // used by one thread at a time (the calling contract above).
     let instance: &mut Fmi2Instance = unsafe { &mut *(c as *mut Fmi2Instance) };
     let raw: *mut Fmi2Instance = instance;
-    IN_CALL.with(|c| c.set(true));
-    let outcome = catch_unwind(AssertUnwindSafe(|| {
+    let outcome = guarded(|| {
         let logger = instance.inner.logger();
         if logger.is_on(Category::Calls) {
             logger.log(Status::Ok, Category::Calls, &trace());
@@ -166,9 +101,23 @@ fn serve(
                 state.name()
             ));
         }
+        let interface = if instance.model_exchange {
+            Interface::ModelExchange
+        } else {
+            Interface::CoSimulation
+        };
+        if ![Interface::Both, interface].contains(&call.interface()) {
+            let kind = if instance.model_exchange {
+                "model-exchange"
+            } else {
+                "co-simulation"
+            };
+            return instance
+                .inner
+                .fail(&format!("{}: not available to a {kind} instance", call.name()));
+        }
         body(instance)
-    }));
-    IN_CALL.with(|c| c.set(false));
+    });
     let status = match outcome {
         Ok(status) => status,
         // SAFETY: the closure's borrow of the instance ended with the unwinding.
@@ -181,56 +130,7 @@ fn serve(
     status.into()
 }
 
-/// A slice from a C array; `None` if the pointer is null while `n > 0`.
-///
-/// # Safety
-/// `ptr` must point to `n` valid elements when non-null.
-unsafe fn slice<'a, T>(ptr: *const T, n: usize) -> Option<&'a [T]> {
-    if n == 0 {
-        Some(&[])
-    } else if ptr.is_null() {
-        None
-    } else {
-        // SAFETY: by the caller's contract.
-        Some(unsafe { std::slice::from_raw_parts(ptr, n) })
-    }
-}
-
-/// A mutable slice from a C array; `None` if the pointer is null while `n > 0`.
-///
-/// # Safety
-/// `ptr` must point to `n` valid, writable elements when non-null.
-unsafe fn slice_mut<'a, T>(ptr: *mut T, n: usize) -> Option<&'a mut [T]> {
-    if n == 0 {
-        Some(&mut [])
-    } else if ptr.is_null() {
-        None
-    } else {
-        // SAFETY: by the caller's contract.
-        Some(unsafe { std::slice::from_raw_parts_mut(ptr, n) })
-    }
-}
-
-/// The strings of a C array of C strings; `Err` names the first null one.
-///
-/// # Safety
-/// Every non-null pointer must be a NUL-terminated string.
-unsafe fn strings(pointers: &[Fmi2String]) -> Result<Vec<String>, usize> {
-    pointers
-        .iter()
-        .enumerate()
-        .map(|(i, &p)| {
-            if p.is_null() {
-                Err(i)
-            } else {
-                // SAFETY: NUL-terminated by the caller's contract.
-                Ok(unsafe { CStr::from_ptr(p) }.to_string_lossy().into_owned())
-            }
-        })
-        .collect()
-}
-
-fn null(instance: &mut Fmi2Instance, call: Call, argument: &str) -> Status {
+pub(super) fn null(instance: &mut Fmi2Instance, call: Call, argument: &str) -> Status {
     instance
         .inner
         .fail(&format!("{}: {argument} is a null pointer", call.name()))
@@ -251,6 +151,7 @@ pub extern "C" fn fmi2GetVersion() -> *const c_char {
 /// Finds the model whose FMI 2.0 GUID is `guid` and instantiates it.
 struct Instantiate {
     guid: String,
+    model_exchange: bool,
     logger: Option<Logger>,
     instance: Option<Box<dyn Instance>>,
     problems: Vec<String>,
@@ -274,7 +175,20 @@ impl Visitor for Instantiate {
         }
         let Some(logger) = self.logger.take() else { return };
         match Session::<M>::new(Arc::new(table), logger) {
-            Ok(session) => self.instance = Some(Box::new(session)),
+            Ok(mut session) => {
+                if self.model_exchange && session.model_exchange().is_none() {
+                    session.logger().log(
+                        Status::Error,
+                        Category::Error,
+                        &format!(
+                            "fmi2Instantiate: {} supports co-simulation only (fmuType must be fmi2CoSimulation)",
+                            M::IDENTIFIER
+                        ),
+                    );
+                } else {
+                    self.instance = Some(Box::new(session));
+                }
+            }
             Err((logger, message)) => {
                 logger.log(
                     Status::Error,
@@ -331,10 +245,10 @@ pub unsafe extern "C" fn fmi2Instantiate(
             Some(n) if n.is_empty() => return refuse(&logger, "instanceName is empty"),
             Some(_) => {}
         }
-        if fmu_type != FMI2_CO_SIMULATION {
+        if fmu_type != FMI2_CO_SIMULATION && fmu_type != FMI2_MODEL_EXCHANGE {
             return refuse(
                 &logger,
-                "this FMU supports co-simulation only (fmuType must be fmi2CoSimulation)",
+                &format!("fmuType {fmu_type} is neither fmi2ModelExchange (0) nor fmi2CoSimulation (1)"),
             );
         }
         if fmu_guid.is_null() {
@@ -344,6 +258,7 @@ pub unsafe extern "C" fn fmi2Instantiate(
         let guid = unsafe { CStr::from_ptr(fmu_guid) }.to_string_lossy().into_owned();
         let mut finder = Instantiate {
             guid,
+            model_exchange: fmu_type == FMI2_MODEL_EXCHANGE,
             logger: Some(logger),
             instance: None,
             problems: Vec::new(),
@@ -353,7 +268,8 @@ pub unsafe extern "C" fn fmi2Instantiate(
             (Some(inner), _) => Box::into_raw(Box::new(Fmi2Instance {
                 inner,
                 strings: Vec::new(),
-                states: HashSet::new(),
+                states: OwnedStates::default(),
+                model_exchange: finder.model_exchange,
             })) as Fmi2Component,
             (None, Some(logger)) => {
                 let mut message = format!(
@@ -473,7 +389,8 @@ pub unsafe extern "C" fn fmi2EnterInitializationMode(c: Fmi2Component) -> Fmi2St
     )
 }
 
-/// `fmi2ExitInitializationMode`: the instance enters `stepComplete`.
+/// `fmi2ExitInitializationMode`: the instance enters `stepComplete`
+/// (co-simulation) or event mode (model exchange).
 ///
 /// # Safety
 /// `c` is null or a live instance (one from [`fmi2Instantiate`], not yet freed, used by one
@@ -485,7 +402,14 @@ pub unsafe extern "C" fn fmi2ExitInitializationMode(c: Fmi2Component) -> Fmi2Sta
         c,
         call,
         || call.name().to_owned(),
-        |inst| inst.inner.exit_initialization_mode(call.name(), ModelState::StepMode),
+        |inst| {
+            let next = if inst.model_exchange {
+                ModelState::EventMode
+            } else {
+                ModelState::StepMode
+            };
+            inst.inner.exit_initialization_mode(call.name(), next)
+        },
     )
 }
 
@@ -873,26 +797,11 @@ pub unsafe extern "C" fn fmi2FreeFMUstate(c: Fmi2Component, state: *mut Fmi2FmuS
         call,
         || call.name().to_owned(),
         |inst| {
-            if state.is_null() {
-                return Status::Ok;
+            // SAFETY: `state` is null or writable by the contract.
+            match unsafe { inst.states.free(state) } {
+                Ok(()) => Status::Ok,
+                Err(why) => inst.inner.fail(&format!("{}: *FMUstate {why}", call.name())),
             }
-            // SAFETY: writable by the contract.
-            let handle = unsafe { *state };
-            if handle.is_null() {
-                return Status::Ok;
-            }
-            if !inst.states.remove(&(handle as usize)) {
-                return inst.inner.fail(&format!(
-                    "{}: *FMUstate is not a live state of this instance (freed already, or another's)",
-                    call.name()
-                ));
-            }
-            // SAFETY: it was in `states`: a live Box<StateHandle> of ours; `state` is writable.
-            unsafe {
-                drop(Box::from_raw(handle as *mut StateHandle));
-                *state = std::ptr::null_mut();
-            }
-            Status::Ok
         },
     )
 }
