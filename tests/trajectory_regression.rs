@@ -228,7 +228,8 @@ fn nominal_mission_matches_the_recorded_trajectory() {
         let (worst_i, worst) = now
             .iter()
             .zip(before)
-            .map(|(a, b)| (a - b).abs())
+            // A NaN counts as an infinite difference.
+            .map(|(a, b)| if a.is_nan() { f64::INFINITY } else { (a - b).abs() })
             .enumerate()
             .fold((0, 0.0f64), |acc, (i, e)| if e > acc.1 { (i, e) } else { acc });
         println!(
@@ -237,8 +238,7 @@ fn nominal_mission_matches_the_recorded_trajectory() {
             worst_i as f64 * OUTPUT_INTERVAL_S,
             column.tolerance
         );
-        // `!(worst <= tol)` also catches a NaN.
-        if !(worst <= column.tolerance) {
+        if worst > column.tolerance {
             failures.push(format!("{} differs by {worst:e} at sample {worst_i}", column.name));
         }
     }
