@@ -65,13 +65,37 @@ impl Euler123 {
     }
 }
 
-/// Attitude matrix `D^{B/G}` of the body-to-ground unit quaternion `q`
-/// (the quaternion need not be exactly unit; it is normalised here).
+/// Attitude matrix `D^{B/G}` of the body-to-ground quaternion `q`, which need
+/// not be exactly unit (see [`attitude_rows`]).
 pub fn attitude_matrix_from_quaternion(q: &Quaternion<f64>) -> Matrix3<f64> {
-    UnitQuaternion::from_quaternion(*q)
-        .to_rotation_matrix()
-        .into_inner()
-        .transpose()
+    let [r1, r2, r3] = attitude_rows(&[q.i, q.j, q.k, q.w]);
+    Matrix3::new(r1[0], r1[1], r1[2], r2[0], r2[1], r2[2], r3[0], r3[1], r3[2])
+}
+
+/// The rows of `D^{B/G}` for the body-to-ground quaternion
+/// `q = (q_x, q_y, q_z, q_w)` of any non-zero length. `D` is the transpose of
+/// the rotation matrix of `q / |q|`; each entry of that matrix is quadratic
+/// in `q`, so with `s = 2 / |q|^2` it is formed from `q` itself, without the
+/// square root and the four divisions of a normalisation:
+///
+/// ```text
+/// D = [[1 - s(y^2 + z^2),  s(xy + zw),         s(xz - yw)       ],
+///      [s(xy - zw),        1 - s(x^2 + z^2),   s(yz + xw)       ],
+///      [s(xz + yw),        s(yz - xw),         1 - s(x^2 + y^2) ]]
+/// ```
+#[inline]
+pub fn attitude_rows(q: &[f64; 4]) -> [[f64; 3]; 3] {
+    let [x, y, z, w] = *q;
+    let s = 2.0 / (x * x + y * y + z * z + w * w);
+    let (xs, ys, zs) = (x * s, y * s, z * s);
+    let (xx, yy, zz) = (x * xs, y * ys, z * zs);
+    let (xy, xz, yz) = (x * ys, x * zs, y * zs);
+    let (wx, wy, wz) = (w * xs, w * ys, w * zs);
+    [
+        [1.0 - (yy + zz), xy + wz, xz - wy],
+        [xy - wz, 1.0 - (xx + zz), yz + wx],
+        [xz + wy, yz - wx, 1.0 - (xx + yy)],
+    ]
 }
 
 /// Body-to-ground unit quaternion of an attitude matrix `D^{B/G}`.
@@ -83,7 +107,23 @@ pub fn quaternion_from_attitude_matrix(d: &Matrix3<f64>) -> UnitQuaternion<f64> 
 /// quaternion and the body rate `Omega` (rad/s) in `S_B`; equivalent to
 /// `dD/dt = -[Omega x] D` of (10).
 pub fn quaternion_rate(q: &Quaternion<f64>, body_rate: &Vector3<f64>) -> Quaternion<f64> {
-    q * Quaternion::from_imag(*body_rate) * 0.5
+    let [x, y, z, w] = quaternion_rate_components(&[q.i, q.j, q.k, q.w], &[body_rate.x, body_rate.y, body_rate.z]);
+    Quaternion::new(w, x, y, z)
+}
+
+/// [`quaternion_rate`] on components `q = (q_x, q_y, q_z, q_w)`, returning
+/// `dq/dt` in the same order: the Hamilton product `q (Omega, 0)` written out,
+/// then halved.
+#[inline]
+pub fn quaternion_rate_components(q: &[f64; 4], body_rate: &[f64; 3]) -> [f64; 4] {
+    let [x, y, z, w] = *q;
+    let [p, r, t] = *body_rate;
+    [
+        0.5 * (w * p + y * t - z * r),
+        0.5 * (w * r - x * t + z * p),
+        0.5 * (w * t + x * r - y * p),
+        0.5 * (-(x * p) - y * r - z * t),
+    ]
 }
 
 #[cfg(test)]
@@ -145,6 +185,38 @@ mod tests {
         assert!((ddot + skew(&omega) * d0).norm() < 1e-8);
         // The flow keeps |q| = 1: q . dq/dt = 0.
         assert!(q.coords.dot(&qdot.coords).abs() < 1e-15);
+    }
+
+    #[test]
+    fn attitude_from_a_quaternion_of_any_length_needs_no_normalisation() {
+        // D(c q) = D(q) for every c > 0 with s = 2/|q|^2, and it is the
+        // transpose of nalgebra's rotation of the normalised quaternion.
+        let d0 = Euler123 {
+            phi: 0.7,
+            theta: -0.4,
+            psi: 2.5,
+        }
+        .to_matrix();
+        let unit = *quaternion_from_attitude_matrix(&d0).quaternion();
+        for scale in [1.0, 1.0 + 3e-13, 0.999_999, 3.7, 0.2] {
+            let q = unit * scale;
+            let d = attitude_matrix_from_quaternion(&q);
+            let reference = UnitQuaternion::from_quaternion(q)
+                .to_rotation_matrix()
+                .into_inner()
+                .transpose();
+            assert!((d - reference).norm() < 2e-15, "scale {scale}: {}", d - reference);
+            assert!((d - d0).norm() < 2e-15, "scale {scale}");
+            assert!((d * d.transpose() - Matrix3::identity()).norm() < 2e-15);
+        }
+    }
+
+    #[test]
+    fn quaternion_rate_components_are_the_hamilton_product_bit_for_bit() {
+        let q = Quaternion::new(0.8, -0.3, 0.4, 0.33);
+        let omega = Vector3::new(0.25, -1.5, 0.7);
+        let product = q * Quaternion::from_imag(omega) * 0.5;
+        assert_eq!(quaternion_rate(&q, &omega), product);
     }
 
     #[test]
