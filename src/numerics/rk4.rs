@@ -11,11 +11,21 @@ pub fn step<const N: usize>(
     h: f64,
     f: impl Fn(&SVector<f64, N>) -> SVector<f64, N>,
 ) -> SVector<f64, N> {
+    SVector::from(step_array(&x.data.0[0], h, |v| f(&SVector::from(*v)).data.0[0]))
+}
+
+/// [`step`] on arrays, each component computed as
+/// `x + (k1 + (k2 + k3) 2 + k4) (h/6)` with the stages at `x + k1 (h/2)`,
+/// `x + k2 (h/2)`, `x + k3 h`, in that order of operations.
+#[inline]
+pub fn step_array<const N: usize>(x: &[f64; N], h: f64, f: impl Fn(&[f64; N]) -> [f64; N]) -> [f64; N] {
+    let half = 0.5 * h;
     let k1 = f(x);
-    let k2 = f(&(x + k1 * (0.5 * h)));
-    let k3 = f(&(x + k2 * (0.5 * h)));
-    let k4 = f(&(x + k3 * h));
-    x + (k1 + (k2 + k3) * 2.0 + k4) * (h / 6.0)
+    let k2 = f(&std::array::from_fn(|i| x[i] + k1[i] * half));
+    let k3 = f(&std::array::from_fn(|i| x[i] + k2[i] * half));
+    let k4 = f(&std::array::from_fn(|i| x[i] + k3[i] * h));
+    let sixth = h / 6.0;
+    std::array::from_fn(|i| x[i] + (k1[i] + (k2[i] + k3[i]) * 2.0 + k4[i]) * sixth)
 }
 
 /// Splits an interval of `dt` (s) into `n = ceil(dt / h_max)` equal substeps
@@ -47,6 +57,25 @@ mod tests {
         };
         let ratio = err(0.02) / err(0.01);
         assert!((ratio - 16.0).abs() < 1.0, "{ratio}");
+    }
+
+    #[test]
+    fn the_array_step_is_the_vector_step_bit_for_bit() {
+        // x' = (x1 x2, -x0, 3): nonlinear, so that each stage matters.
+        let f = |x: &[f64; 3]| [x[1] * x[2], -x[0], 3.0];
+        let x = [0.3, -1.7, 2.2];
+        let h = 0.013;
+        let by_vector = step(&nalgebra::Vector3::from(x), h, |v| {
+            nalgebra::Vector3::from(f(&v.data.0[0]))
+        });
+        let half = 0.5 * h;
+        let k1 = f(&x);
+        let k2 = f(&[x[0] + k1[0] * half, x[1] + k1[1] * half, x[2] + k1[2] * half]);
+        let k3 = f(&[x[0] + k2[0] * half, x[1] + k2[1] * half, x[2] + k2[2] * half]);
+        let k4 = f(&[x[0] + k3[0] * h, x[1] + k3[1] * h, x[2] + k3[2] * h]);
+        let by_hand: [f64; 3] = std::array::from_fn(|i| x[i] + (k1[i] + (k2[i] + k3[i]) * 2.0 + k4[i]) * (h / 6.0));
+        assert_eq!(step_array(&x, h, f), by_hand);
+        assert_eq!(by_vector.data.0[0], by_hand);
     }
 
     #[test]

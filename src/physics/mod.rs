@@ -7,8 +7,10 @@ pub mod added_mass;
 pub mod aerostatics;
 pub mod atmosphere;
 pub mod balance;
+pub mod coefficients;
+pub mod generalized_mass;
 pub mod plant;
 pub mod rotors;
 
 pub use balance::StaticBalance;
-pub use plant::{Plant, PlantInput, PlantState, STATE_DIM};
+pub use plant::{HeldInput, Plant, PlantInput, PlantState, STATE_DIM};

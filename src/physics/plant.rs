@@ -14,16 +14,28 @@
 //! ```
 //!
 //! whose matrix `M_RB + M_a` is constant for given parameters and ambient, so
-//! its inverse is computed once in [`Plant::new`] rather than per evaluation.
-//! The test `implicit_equations_13_17_20_21_hold` checks the result against
-//! the original ground-frame equations.
+//! its inverse is computed once in [`Plant::new`] rather than per evaluation,
+//! and kept as the two 2x2 blocks and two scalars it consists of
+//! ([`super::generalized_mass`]). The test `implicit_equations_13_17_20_21_hold`
+//! checks the result against the original ground-frame equations.
+//!
+//! # The hot path
+//! [`Plant::derivative`] is written as plain `f64` arithmetic on arrays, every
+//! sum in a fixed left-to-right order and no transcendental function but the
+//! one division of `2/|q|^2`, so that a lane-wise (SIMD) copy of it can give
+//! the same bits. The constant rotor command is clamped once per
+//! [`Plant::advance`] ([`HeldInput`]), not once per evaluation.
 
 use super::added_mass::AddedMass;
-use super::aerostatics::restoring_torque_b;
 use super::atmosphere::Densities;
 use super::balance::StaticBalance;
-use super::rotors::{effort_matrix, rotor_acceleration, signed_sum, thrusts_n};
-use crate::frames::{Euler123, attitude_matrix_from_quaternion, e3, quaternion_from_attitude_matrix, quaternion_rate};
+use super::coefficients::DerivativeCoefficients;
+use super::generalized_mass::BlockInverse;
+use super::rotors::{effort_matrix, signed_sum_of};
+use crate::frames::{
+    Euler123, attitude_matrix_from_quaternion, attitude_rows, quaternion_from_attitude_matrix,
+    quaternion_rate_components,
+};
 use crate::params::{Ambient, ParamError, VehicleParams};
 use nalgebra::{Matrix3, Matrix4x6, Matrix6, Quaternion, SVector, UnitQuaternion, Vector3, Vector6};
 
@@ -109,13 +121,13 @@ impl PlantState {
     }
     /// Scales the quaternion back to unit length (after an integration step).
     pub fn normalize_attitude(&mut self) {
-        let mut q = self.vector.fixed_rows_mut::<4>(layout::ATTITUDE);
-        let n = q.norm();
-        q /= n;
+        normalize_quaternion(&mut self.vector.data.0[0]);
     }
-    /// True if every component is finite.
+    /// True if every component is finite: `0 x` is 0 for a finite `x` and NaN
+    /// for an infinite or NaN one, so the sum of the products is 0 exactly
+    /// when all are finite (one branch instead of nineteen).
     pub fn is_finite(&self) -> bool {
-        self.vector.iter().all(|x| x.is_finite())
+        self.vector.iter().map(|x| 0.0 * x).sum::<f64>() == 0.0
     }
 }
 
@@ -141,9 +153,22 @@ impl PlantInput {
     }
 }
 
+/// A [`PlantInput`] as the derivative uses it over a step in which it is
+/// held: the rotor speed each rotor settles to, `k_omega sigma(wbar)` of (4)
+/// (rad/s), and the disturbances as arrays.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct HeldInput {
+    /// `k_omega wbar_i` with `wbar_i` clamped to `[0, wbar_max]`, rad/s.
+    pub rotor_target_rad_s: [f64; 6],
+    /// `F_d` in `S_G`, N.
+    pub disturbance_force_g_n: [f64; 3],
+    /// `T_d` in `S_B`, N m.
+    pub disturbance_torque_b_n_m: [f64; 3],
+}
+
 /// The plant at given parameters and ambient, with everything that depends only
 /// on them precomputed (densities, masses, lift, added mass, the inverse
-/// generalized mass, the effort matrix).
+/// generalized mass, the effort matrix: [`DerivativeCoefficients`]).
 #[derive(Debug, Clone, serde::Serialize, serde::Deserialize)]
 pub struct Plant {
     params: VehicleParams,
@@ -153,7 +178,7 @@ pub struct Plant {
     added_mass: AddedMass,
     effort: Matrix4x6<f64>,
     generalized_mass: Matrix6<f64>,
-    generalized_mass_inverse: Matrix6<f64>,
+    coefficients: DerivativeCoefficients,
 }
 
 impl Plant {
@@ -162,15 +187,18 @@ impl Plant {
         let balance = StaticBalance::of(&params, &ambient)?;
         let inertia = Matrix3::from_diagonal(&Vector3::from(params.inertia_kg_m2));
         let effort = effort_matrix(params.arm_length_m, params.k_tau / params.k_f);
+        let added_mass = AddedMass::new(1.0, 0.5, 0.0, 0.0);
+        let identity = BlockInverse::from_dense(&Matrix6::identity()).expect("the identity is block-diagonal");
+        let coefficients = DerivativeCoefficients::new(&params, &balance, &effort, &added_mass, identity);
         let mut plant = Self {
             params,
             ambient,
             balance,
             inertia,
-            added_mass: AddedMass::new(1.0, 0.5, 0.0, 0.0),
+            added_mass,
             effort,
             generalized_mass: Matrix6::identity(),
-            generalized_mass_inverse: Matrix6::identity(),
+            coefficients,
         };
         plant.set_ambient(ambient)?;
         Ok(plant)
@@ -193,7 +221,8 @@ impl Plant {
             .copy_from(&(Matrix3::identity() * balance.mass_kg));
         rigid.fixed_view_mut::<3, 3>(3, 3).copy_from(&self.inertia);
         let generalized_mass = rigid + added_mass.matrix();
-        // M_RB + M_a is symmetric positive definite for valid parameters.
+        // M_RB + M_a is symmetric positive definite for valid parameters, and
+        // its inverse has the block pattern of `generalized_mass`.
         let inverse = generalized_mass
             .cholesky()
             .map(|c| c.inverse())
@@ -205,11 +234,18 @@ impl Plant {
                     "gives a generalized mass matrix that is not positive definite",
                 )
             })?;
+        let inverse = BlockInverse::from_dense(&inverse).ok_or_else(|| {
+            ParamError::new(
+                "ambient.pressure_pa",
+                ambient.pressure_pa,
+                "gives a generalized mass whose inverse couples more than (surge, pitch) and (sway, roll)",
+            )
+        })?;
+        self.coefficients = DerivativeCoefficients::new(&self.params, &balance, &self.effort, &added_mass, inverse);
         self.ambient = ambient;
         self.balance = balance;
         self.added_mass = added_mass;
         self.generalized_mass = generalized_mass;
-        self.generalized_mass_inverse = inverse;
         Ok(())
     }
 
@@ -249,6 +285,10 @@ impl Plant {
     pub fn generalized_mass(&self) -> &Matrix6<f64> {
         &self.generalized_mass
     }
+    /// The constants of the derivative, inverse generalized mass included.
+    pub fn coefficients(&self) -> &DerivativeCoefficients {
+        &self.coefficients
+    }
 
     /// Rotor speed (rad/s) at which six equal rotors balance `m g - F_b`.
     pub fn hover_rotor_speed_rad_s(&self) -> f64 {
@@ -271,83 +311,148 @@ impl Plant {
     /// State derivative `dx/dt = f(params, ambient, x, u)` of (4), (10), (13),
     /// (17) with (20)-(21) solved as the generalized-mass system above.
     pub fn derivative(&self, state: &PlantState, input: &PlantInput) -> PlantState {
-        let p = &self.params;
-        let am = &self.added_mass;
-        let q = state.quaternion();
-        let d = attitude_matrix_from_quaternion(&q);
-        let v_g = state.velocity();
-        let omega = state.body_rate();
-        let w = state.rotor_speeds();
+        let held = self.hold(input);
+        PlantState {
+            vector: SVector::from(self.derivative_of(&state.vector.data.0[0], &held)),
+        }
+    }
+
+    /// The input as it is held over a step: the clamp of (4) applied once.
+    pub fn hold(&self, input: &PlantInput) -> HeldInput {
+        let k = &self.coefficients;
+        let cmd = &input.rotor_speed_cmd_rad_s;
+        HeldInput {
+            rotor_target_rad_s: std::array::from_fn(|i| k.k_omega * cmd[i].clamp(0.0, k.omega_max_rad_s)),
+            disturbance_force_g_n: input.disturbance_force_g_n.into(),
+            disturbance_torque_b_n_m: input.disturbance_torque_b_n_m.into(),
+        }
+    }
+
+    /// [`Plant::derivative`] on the state as an array (layout of [`PlantState`]).
+    ///
+    /// Each line is one equation of docs/model.md; sums run left to right as
+    /// written. The products with `M11`, `M12`, `M21`, `M22`, `J` and `M^-1`
+    /// keep only their structurally non-zero terms (see
+    /// [`super::coefficients`]), in the order a dense product adds them.
+    #[inline]
+    pub fn derivative_of(&self, x: &[f64; STATE_DIM], u: &HeldInput) -> [f64; STATE_DIM] {
+        let k = &self.coefficients;
+        let d = attitude_rows(&[x[6], x[7], x[8], x[9]]);
+        let v_g = [x[3], x[4], x[5]];
+        let om = [x[10], x[11], x[12]];
+        let w: [f64; 6] = std::array::from_fn(|i| x[13 + i]);
 
         // Rotors (4) and their efforts (2)-(3), (5)-(6).
-        let w_dot = rotor_acceleration(
-            &w,
-            &input.rotor_speed_cmd_rad_s,
-            p.omega_max_rad_s,
-            p.k_omega,
-            p.tau_omega_s,
-        );
-        let efforts = self.effort * thrusts_n(&w, p.k_f);
-        let thrust_n = efforts[0];
-        let control_torque_b = Vector3::new(efforts[1], efforts[2], efforts[3]);
-        let rotor_momentum_b = e3() * (p.rotor_inertia_kg_m2 * signed_sum(&w));
-        let rotor_reaction_b = e3() * (-p.rotor_inertia_kg_m2 * signed_sum(&w_dot));
+        let w_dot: [f64; 6] = std::array::from_fn(|i| (u.rotor_target_rad_s[i] - w[i]) / k.tau_omega_s);
+        let f: [f64; 6] = std::array::from_fn(|i| k.k_f * w[i] * w[i]);
+        // [F_c; T_c] = F f (6), column after column.
+        let columns = &k.effort_columns;
+        let mut efforts = columns[0].map(|c| c * f[0]);
+        for i in 1..6 {
+            for r in 0..4 {
+                efforts[r] += columns[i][r] * f[i];
+            }
+        }
+        let [thrust_n, t_c @ ..] = efforts;
+        let rotor_momentum_z = k.rotor_inertia_kg_m2 * signed_sum_of(&w);
+        let rotor_reaction_z = -k.rotor_inertia_kg_m2 * signed_sum_of(&w_dot);
 
         // Added-mass momenta and the parts of (20)-(21) free of accelerations.
-        let v_b = d * v_g;
-        let up_b = d.column(2).into_owned(); // D e3
-        let p_lin = am.m11 * v_b + am.m12 * omega;
-        let p_ang = am.m21 * v_b + am.m22 * omega;
-        let transport = omega.cross(&v_b); // from dv_B/dt = D dv_G/dt - Omega x v_B
+        let v_b = mat_vec(&d, &v_g);
+        let up_b = [d[0][2], d[1][2], d[2][2]]; // D e3
+        let p_lin = [
+            k.m11[0] * v_b[0] + k.m12_01 * om[1],
+            k.m11[1] * v_b[1] + k.m12_10 * om[0],
+            k.m11[2] * v_b[2],
+        ];
+        let p_ang = [
+            k.m21_01 * v_b[1] + k.m22[0] * om[0],
+            k.m21_10 * v_b[0] + k.m22[1] * om[1],
+            0.0,
+        ];
+        let transport = cross(&om, &v_b); // from dv_B/dt = D dv_G/dt - Omega x v_B
 
         // Everything else in (13), rotated into S_B.
-        let force_b = e3() * thrust_n
-            + up_b * (self.balance.lift_n - self.balance.mass_kg * p.gravity_m_s2)
-            + d * input.disturbance_force_g_n
-            + am.m11 * transport
-            - omega.cross(&p_lin);
-        // Everything else in (17).
-        let torque_b = -omega.cross(&(self.inertia * omega + rotor_momentum_b))
-            + rotor_reaction_b
-            + control_torque_b
-            + restoring_torque_b(p.cb_above_cm_m, self.balance.lift_n, &d)
-            + input.disturbance_torque_b_n_m
-            + am.m21 * transport
-            - v_b.cross(&p_lin)
-            - omega.cross(&p_ang);
+        let f_d_b = mat_vec(&d, &u.disturbance_force_g_n);
+        let om_x_p_lin = cross(&om, &p_lin);
+        let force_b = [
+            up_b[0] * k.net_lift_n + f_d_b[0] + k.m11[0] * transport[0] - om_x_p_lin[0],
+            up_b[1] * k.net_lift_n + f_d_b[1] + k.m11[1] * transport[1] - om_x_p_lin[1],
+            thrust_n + up_b[2] * k.net_lift_n + f_d_b[2] + k.m11[2] * transport[2] - om_x_p_lin[2],
+        ];
+        // Everything else in (17); the restoring torque (9) is d F_b e3 x D e3.
+        let j = &k.inertia_kg_m2;
+        let gyro = cross(&om, &[j[0] * om[0], j[1] * om[1], j[2] * om[2] + rotor_momentum_z]);
+        let v_x_p_lin = cross(&v_b, &p_lin);
+        let om_x_p_ang = cross(&om, &p_ang);
+        let t_d = &u.disturbance_torque_b_n_m;
+        let torque_b = [
+            -gyro[0] + t_c[0] + -up_b[1] * k.restoring_n_m + t_d[0] + k.m21_01 * transport[1]
+                - v_x_p_lin[0]
+                - om_x_p_ang[0],
+            -gyro[1] + t_c[1] + up_b[0] * k.restoring_n_m + t_d[1] + k.m21_10 * transport[0]
+                - v_x_p_lin[1]
+                - om_x_p_ang[1],
+            -gyro[2] + rotor_reaction_z + t_c[2] + t_d[2] - v_x_p_lin[2] - om_x_p_ang[2],
+        ];
 
-        let rhs = Vector6::new(force_b.x, force_b.y, force_b.z, torque_b.x, torque_b.y, torque_b.z);
-        let acc = self.generalized_mass_inverse * rhs;
-        let a_g = d.transpose() * Vector3::new(acc[0], acc[1], acc[2]);
-        let omega_dot = Vector3::new(acc[3], acc[4], acc[5]);
-        let q_dot = quaternion_rate(&q, &omega);
-
-        let mut dx = PlantState {
-            vector: SVector::zeros(),
-        };
-        let x = &mut dx.vector;
-        x.fixed_rows_mut::<3>(layout::POSITION).copy_from(&v_g);
-        x.fixed_rows_mut::<3>(layout::VELOCITY).copy_from(&a_g);
-        x.fixed_rows_mut::<4>(layout::ATTITUDE).copy_from(&q_dot.coords);
-        x.fixed_rows_mut::<3>(layout::BODY_RATE).copy_from(&omega_dot);
-        x.fixed_rows_mut::<6>(layout::ROTOR_SPEED).copy_from(&w_dot);
-        dx
+        let (a_b, om_dot) = k.inverse.apply(&force_b, &torque_b);
+        let a_g = mat_t_vec(&d, &a_b);
+        let q_dot = quaternion_rate_components(&[x[6], x[7], x[8], x[9]], &om);
+        [
+            v_g[0], v_g[1], v_g[2], a_g[0], a_g[1], a_g[2], q_dot[0], q_dot[1], q_dot[2], q_dot[3], om_dot[0],
+            om_dot[1], om_dot[2], w_dot[0], w_dot[1], w_dot[2], w_dot[3], w_dot[4], w_dot[5],
+        ]
     }
 
     /// Advances `state` by `dt_s` under constant `input` with classic RK4 in
     /// `n = ceil(dt / h_max)` equal substeps, renormalising the quaternion
     /// after each. `dt_s` may be any positive length.
     pub fn advance(&self, state: &PlantState, input: &PlantInput, dt_s: f64, h_max_s: f64) -> PlantState {
-        let mut x = *state;
+        let mut x = state.vector.data.0[0];
+        let held = self.hold(input);
         let (n, h) = crate::numerics::rk4::substeps(dt_s, h_max_s);
         for _ in 0..n {
-            x.vector = crate::numerics::rk4::step(&x.vector, h, |v| {
-                self.derivative(&PlantState { vector: *v }, input).vector
-            });
-            x.normalize_attitude();
+            x = crate::numerics::rk4::step_array(&x, h, |v| self.derivative_of(v, &held));
+            normalize_quaternion(&mut x);
         }
-        x
+        PlantState {
+            vector: SVector::from(x),
+        }
     }
+}
+
+/// Scales the quaternion of a state array back to unit length:
+/// `q / sqrt(q_x^2 + q_y^2 + q_z^2 + q_w^2)`, the sum left to right.
+#[inline]
+fn normalize_quaternion(x: &mut [f64; STATE_DIM]) {
+    let q = &mut x[6..10];
+    let n = (q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]).sqrt();
+    for c in q {
+        *c /= n;
+    }
+}
+
+/// `M v` for a row-major 3x3 `M`.
+#[inline]
+fn mat_vec(m: &[[f64; 3]; 3], v: &[f64; 3]) -> [f64; 3] {
+    std::array::from_fn(|i| m[i][0] * v[0] + m[i][1] * v[1] + m[i][2] * v[2])
+}
+
+/// `M^T v` for a row-major 3x3 `M`.
+#[inline]
+fn mat_t_vec(m: &[[f64; 3]; 3], v: &[f64; 3]) -> [f64; 3] {
+    std::array::from_fn(|i| m[0][i] * v[0] + m[1][i] * v[1] + m[2][i] * v[2])
+}
+
+/// `a x b`.
+#[inline]
+fn cross(a: &[f64; 3], b: &[f64; 3]) -> [f64; 3] {
+    [
+        a[1] * b[2] - a[2] * b[1],
+        a[2] * b[0] - a[0] * b[2],
+        a[0] * b[1] - a[1] * b[0],
+    ]
 }
 
 #[cfg(test)]
@@ -379,6 +484,22 @@ mod tests {
             .fixed_rows_mut::<6>(layout::ROTOR_SPEED)
             .copy_from(&Vector6::new(650.0, 720.0, 700.0, 690.0, 710.0, 705.0));
         s
+    }
+
+    #[test]
+    fn is_finite_finds_any_infinite_or_nan_component() {
+        let s = tumbling_state();
+        assert!(s.is_finite());
+        let mut huge = s;
+        huge.vector.fill(f64::MAX);
+        assert!(huge.is_finite());
+        for i in 0..STATE_DIM {
+            for bad in [f64::INFINITY, f64::NEG_INFINITY, f64::NAN] {
+                let mut t = s;
+                t.vector[i] = bad;
+                assert!(!t.is_finite(), "component {i} = {bad}");
+            }
+        }
     }
 
     #[test]

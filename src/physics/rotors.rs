@@ -36,7 +36,13 @@ pub fn effort_matrix(arm_length_m: f64, k_m: f64) -> Matrix4x6<f64> {
 /// Signed sum `sum_i (-1)^i x_i` that enters the rotor angular momentum
 /// `h_r = J_r sum_i (-1)^i w_i e3` and its rate (17).
 pub fn signed_sum(x: &Vector6<f64>) -> f64 {
-    x.iter().zip(SPIN_SIGN).map(|(xi, s)| s * xi).sum()
+    signed_sum_of(&x.data.0[0])
+}
+
+/// [`signed_sum`] of an array: `-x_1 + x_2 - x_3 + x_4 - x_5 + x_6`, left to right.
+#[inline]
+pub fn signed_sum_of(x: &[f64; ROTOR_COUNT]) -> f64 {
+    -x[0] + x[1] - x[2] + x[3] - x[4] + x[5]
 }
 
 /// Rotor speed derivative (4), rad/s^2: `dw/dt = (-w + k_omega wbar)/tau_omega`,
@@ -108,6 +114,14 @@ mod tests {
         assert_eq!(dw[2], 0.0);
         assert_eq!(dw[3], 200.0 / 0.01);
         assert_eq!(dw[5], dw[1]);
+    }
+
+    #[test]
+    fn signed_sum_follows_the_spin_signs() {
+        let x = Vector6::new(1.0, 10.0, 100.0, 1000.0, 10_000.0, 100_000.0);
+        assert_eq!(signed_sum(&x), -1.0 + 10.0 - 100.0 + 1000.0 - 10_000.0 + 100_000.0);
+        let by_sign: f64 = x.iter().zip(SPIN_SIGN).map(|(xi, s)| s * xi).sum();
+        assert_eq!(signed_sum(&x), by_sign);
     }
 
     #[test]
