@@ -2,7 +2,7 @@
 
 use crate::params::ParamError;
 use crate::physics::rotors::effort_matrix;
-use nalgebra::{Matrix4, Matrix6x4, Vector4, Vector6};
+use nalgebra::{Matrix4, Matrix6x4, Vector6};
 
 /// Rotor-speed allocation with the pseudo-inverse `F^T (F F^T)^-1` precomputed.
 #[derive(Debug, Clone, Copy, serde::Serialize, serde::Deserialize)]
@@ -42,7 +42,9 @@ impl Allocation {
 
     /// Thrust commands `fbar = F^T (F F^T)^-1 [Fbar_c; Tbar_c]` (43), N.
     pub fn thrusts_n(&self, force_n: f64, torque_n_m: &nalgebra::Vector3<f64>) -> Vector6<f64> {
-        self.pseudo_inverse * Vector4::new(force_n, torque_n_m.x, torque_n_m.y, torque_n_m.z)
+        let p = &self.pseudo_inverse;
+        let u = [force_n, torque_n_m.x, torque_n_m.y, torque_n_m.z];
+        Vector6::from_fn(|i, _| p[(i, 0)] * u[0] + p[(i, 1)] * u[1] + p[(i, 2)] * u[2] + p[(i, 3)] * u[3])
     }
 
     /// Rotor speed commands (44): `wbar_i = sqrt(max(fbar_i, 0) / k_f)`,
@@ -88,6 +90,9 @@ mod tests {
         let null = Vector6::new(1.0, -1.0, 0.0, 1.0, -1.0, 0.0); // opposite rotors pairwise
         assert!((f * null).norm() < 1e-12, "{}", f * null);
         assert!(f_min.dot(&null).abs() < 1e-10);
+        // The written-out product is the matrix product.
+        let u = nalgebra::Vector4::new(40.0, 1.0, 2.0, 0.1);
+        assert!((f_min - alloc.pseudo_inverse * u).norm() < 1e-14);
     }
 
     #[test]

@@ -1,42 +1,106 @@
 //! Attitude-command generation (39)-(42) and the feedback-linearised,
 //! saturated attitude law (37)-(38).
+//!
+//! # The command matrix without sines and cosines
+//! `Dbar = R3(psibar) R2(thetabar) R1(phibar)` (42) with `thetabar = asin(n_1)`
+//! and `phibar = atan2(-n_2, n_3)` for the force direction `n = Fbar_G / |Fbar_G|`.
+//! With `rho = sqrt(n_2^2 + n_3^2) = cos(thetabar)` these give exactly
+//! `sin(thetabar) = n_1`, `cos(phibar) = n_3 / rho`, `sin(phibar) = -n_2 / rho`,
+//! so the third row of `Dbar` is `n` itself and the other two need only
+//! `sin(psibar)`, `cos(psibar)` ([`AttitudeCommand::new`]). The angles are
+//! still computed, once, because they are outputs.
 
-use super::saturation::saturate_box;
-use crate::frames::{Euler123, e3};
+use super::saturation::saturate;
+use crate::frames::Euler123;
 use nalgebra::{Matrix3, Vector3};
+
+/// The attitude command of one sample: magnitude, angles and matrix.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct AttitudeCommand {
+    /// Force magnitude command `Fbar_c = |Fbar_G|`, N.
+    pub force_magnitude_n: f64,
+    /// `(phibar, thetabar, psibar)`, rad.
+    pub angles: Euler123,
+    /// `Dbar` of (42), row by row.
+    pub rows: [[f64; 3]; 3],
+}
+
+impl AttitudeCommand {
+    /// From the force command `Fbar_G` (N, `S_G`, with `Fbar_G_3 > 0`) and the
+    /// heading command `psibar` (rad), (39)-(42).
+    pub fn new(force_cmd_g_n: &Vector3<f64>, heading_cmd_rad: f64) -> Self {
+        let magnitude = force_cmd_g_n.norm();
+        let [n1, n2, n3] = [
+            force_cmd_g_n.x / magnitude,
+            force_cmd_g_n.y / magnitude,
+            force_cmd_g_n.z / magnitude,
+        ];
+        let angles = Euler123 {
+            phi: (-n2).atan2(n3),
+            theta: n1.clamp(-1.0, 1.0).asin(),
+            psi: heading_cmd_rad,
+        };
+        // cos and sin of thetabar and phibar, from n (module documentation).
+        let rho = (n2 * n2 + n3 * n3).sqrt();
+        let (s2, c2) = (n1, rho);
+        let (s1, c1) = (-n2 / rho, n3 / rho);
+        let (s3, c3) = heading_cmd_rad.sin_cos();
+        let rows = [
+            [c2 * c3, c1 * s3 + s1 * s2 * c3, s1 * s3 - c1 * s2 * c3],
+            [-c2 * s3, c1 * c3 - s1 * s2 * s3, s1 * c3 + c1 * s2 * s3],
+            [n1, n2, n3],
+        ];
+        Self {
+            force_magnitude_n: magnitude,
+            angles,
+            rows,
+        }
+    }
+}
 
 /// Attitude command from the force command `Fbar_G` (N, `S_G`, with
 /// `Fbar_G_3 > 0`) and the heading command `psibar` (rad), (39)-(42):
 /// `nbar = Fbar_G / |Fbar_G|`, `thetabar = asin(nbar_1)`,
 /// `phibar = atan2(-nbar_2, nbar_3)`. Returns `(Fbar_c, Dbar angles)`.
 pub fn attitude_command(force_cmd_g_n: &Vector3<f64>, heading_cmd_rad: f64) -> (f64, Euler123) {
-    let magnitude = force_cmd_g_n.norm();
-    let n = force_cmd_g_n / magnitude;
-    let cmd = Euler123 {
-        phi: (-n.y).atan2(n.z),
-        theta: n.x.clamp(-1.0, 1.0).asin(),
-        psi: heading_cmd_rad,
-    };
-    (magnitude, cmd)
+    let cmd = AttitudeCommand::new(force_cmd_g_n, heading_cmd_rad);
+    (cmd.force_magnitude_n, cmd.angles)
 }
 
 /// The attitude controller's data: design inertia, lift, CB offset, gains, bound.
 #[derive(Debug, Clone, Copy, serde::Serialize, serde::Deserialize)]
 pub struct AttitudeLaw {
-    /// Design inertia `J`, kg m^2.
-    pub inertia: Matrix3<f64>,
+    /// Design inertia `J` (diagonal), kg m^2.
+    pub inertia_kg_m2: [f64; 3],
     /// Rotor inertia `J_r`, kg m^2.
     pub rotor_inertia_kg_m2: f64,
     /// Design lift `F_b` (nominal air), N.
     pub lift_n: f64,
     /// CB-CM displacement `d`, m.
     pub cb_above_cm_m: f64,
-    /// `K3` (diagonal), 1/s^2.
-    pub k3: Matrix3<f64>,
-    /// `K4` (diagonal), 1/s.
-    pub k4: Matrix3<f64>,
+    /// Diagonal of `K3`, 1/s^2.
+    pub k3: [f64; 3],
+    /// Diagonal of `K4`, 1/s.
+    pub k4: [f64; 3],
     /// `T_max`, N m.
-    pub torque_max_n_m: Vector3<f64>,
+    pub torque_max_n_m: [f64; 3],
+}
+
+/// The 1-2-3 angles (rad) of `A B^T` for row-major `A`, `B`, from the five
+/// entries that [`Euler123::from_matrix`] reads: `(A B^T)_ij = a_i . b_j`.
+#[inline]
+fn euler_of_a_bt(a: &[[f64; 3]; 3], b: &[[f64; 3]; 3]) -> [f64; 3] {
+    let dot = |i: usize, j: usize| a[i][0] * b[j][0] + a[i][1] * b[j][1] + a[i][2] * b[j][2];
+    [
+        (-dot(2, 1)).atan2(dot(2, 2)),
+        dot(2, 0).clamp(-1.0, 1.0).asin(),
+        (-dot(1, 0)).atan2(dot(0, 0)),
+    ]
+}
+
+/// A `Matrix3` as rows.
+pub fn rows_of(m: &Matrix3<f64>) -> [[f64; 3]; 3] {
+    std::array::from_fn(|i| [m[(i, 0)], m[(i, 1)], m[(i, 2)]])
 }
 
 impl AttitudeLaw {
@@ -51,13 +115,40 @@ impl AttitudeLaw {
         body_rate_rad_s: &Vector3<f64>,
         signed_rotor_cmd_rad_s: f64,
     ) -> Vector3<f64> {
-        let eps = Vector3::from(Euler123::from_matrix(&(attitude * attitude_cmd.transpose())).to_array());
-        let up_b = attitude.column(2).into_owned();
-        let omega = body_rate_rad_s;
-        -e3().cross(&up_b) * (self.cb_above_cm_m * self.lift_n)
-            + omega.cross(&(self.inertia * omega))
-            + omega.cross(&e3()) * (self.rotor_inertia_kg_m2 * signed_rotor_cmd_rad_s)
-            - self.inertia * (self.k3 * eps + self.k4 * omega)
+        Vector3::from(self.unsaturated_torque_of(
+            &rows_of(attitude),
+            &rows_of(attitude_cmd),
+            &[body_rate_rad_s.x, body_rate_rad_s.y, body_rate_rad_s.z],
+            signed_rotor_cmd_rad_s,
+        ))
+    }
+
+    /// [`AttitudeLaw::unsaturated_torque_n_m`] on rows and arrays; the cross
+    /// products with `e3` and the diagonal `J`, `K3`, `K4` written out.
+    #[inline]
+    pub fn unsaturated_torque_of(
+        &self,
+        d: &[[f64; 3]; 3],
+        d_cmd: &[[f64; 3]; 3],
+        om: &[f64; 3],
+        signed_rotor_cmd_rad_s: f64,
+    ) -> [f64; 3] {
+        let eps = euler_of_a_bt(d, d_cmd);
+        let (j, k3, k4) = (&self.inertia_kg_m2, &self.k3, &self.k4);
+        let restoring = self.cb_above_cm_m * self.lift_n;
+        let gyro = self.rotor_inertia_kg_m2 * signed_rotor_cmd_rad_s;
+        // -(e3 x D e3) d F_b = (D23, -D13, 0) d F_b; Omega x e3 = (Omega_2, -Omega_1, 0).
+        let j_om = [j[0] * om[0], j[1] * om[1], j[2] * om[2]];
+        let om_x_j_om = [
+            om[1] * j_om[2] - om[2] * j_om[1],
+            om[2] * j_om[0] - om[0] * j_om[2],
+            om[0] * j_om[1] - om[1] * j_om[0],
+        ];
+        [
+            d[1][2] * restoring + om_x_j_om[0] + om[1] * gyro - j[0] * (k3[0] * eps[0] + k4[0] * om[0]),
+            -d[0][2] * restoring + om_x_j_om[1] + -om[0] * gyro - j[1] * (k3[1] * eps[1] + k4[1] * om[1]),
+            om_x_j_om[2] - j[2] * (k3[2] * eps[2] + k4[2] * om[2]),
+        ]
     }
 
     /// Torque command `Tbar_c = sigma_[-T_max, T_max](gamma_a)` (37), N m in `S_B`.
@@ -68,14 +159,33 @@ impl AttitudeLaw {
         body_rate_rad_s: &Vector3<f64>,
         signed_rotor_cmd_rad_s: f64,
     ) -> Vector3<f64> {
-        let gamma = self.unsaturated_torque_n_m(attitude, attitude_cmd, body_rate_rad_s, signed_rotor_cmd_rad_s);
-        saturate_box(&gamma, &-self.torque_max_n_m, &self.torque_max_n_m)
+        Vector3::from(self.torque_command_of(
+            &rows_of(attitude),
+            &rows_of(attitude_cmd),
+            &[body_rate_rad_s.x, body_rate_rad_s.y, body_rate_rad_s.z],
+            signed_rotor_cmd_rad_s,
+        ))
+    }
+
+    /// [`AttitudeLaw::torque_command_n_m`] on rows and arrays.
+    #[inline]
+    pub fn torque_command_of(
+        &self,
+        d: &[[f64; 3]; 3],
+        d_cmd: &[[f64; 3]; 3],
+        om: &[f64; 3],
+        signed_rotor_cmd_rad_s: f64,
+    ) -> [f64; 3] {
+        let gamma = self.unsaturated_torque_of(d, d_cmd, om, signed_rotor_cmd_rad_s);
+        let t_max = &self.torque_max_n_m;
+        std::array::from_fn(|i| saturate(gamma[i], -t_max[i], t_max[i]))
     }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::frames::e3;
 
     #[test]
     fn attitude_command_tilts_the_thrust_onto_the_force_command() {
@@ -88,15 +198,66 @@ mod tests {
         assert_eq!(cmd.psi, 0.6);
     }
 
+    #[test]
+    fn the_command_matrix_formed_from_the_force_direction_is_matrix_42() {
+        // Against R3(psi) R2(theta) R1(phi) from sines and cosines of the
+        // angles, for tilts up to the force box's corners and beyond.
+        // Near 90 degrees of tilt cos(asin(n_1)) loses digits that the
+        // algebraic form keeps, hence the looser bound of the last case.
+        for (f, psi, bound) in [
+            (Vector3::new(3.0, -2.0, 38.0), 0.6, 2e-15),
+            (Vector3::new(-5.8, 5.8, 2.7), -2.9, 2e-15),
+            (Vector3::new(5.8, -5.8, 54.6), 3.1, 2e-15),
+            (Vector3::new(0.0, 0.0, 38.15), 0.0, 0.0),
+            (Vector3::new(-40.0, 1e-3, 0.5), 1.0, 2e-14),
+        ] {
+            let cmd = AttitudeCommand::new(&f, psi);
+            let by_angles = cmd.angles.to_matrix();
+            let rows = Matrix3::from_fn(|i, j| cmd.rows[i][j]);
+            assert!((rows - by_angles).norm() <= bound, "{f}: {}", rows - by_angles);
+            let back = Euler123::from_matrix(&rows);
+            assert!((back.phi - cmd.angles.phi).abs() < 1e-14 && (back.psi - psi).abs() < 1e-14);
+            // The third row is the force direction itself.
+            assert_eq!(cmd.rows[2], [f.x / f.norm(), f.y / f.norm(), f.z / f.norm()]);
+            assert!((rows * rows.transpose() - Matrix3::identity()).norm() < 2e-15);
+        }
+    }
+
+    #[test]
+    fn the_row_form_of_the_law_equals_the_matrix_form() {
+        let law = law();
+        let d = Euler123 {
+            phi: 0.1,
+            theta: -0.05,
+            psi: 0.3,
+        }
+        .to_matrix();
+        let d_cmd = AttitudeCommand::new(&Vector3::new(1.0, -0.7, 38.0), 0.25);
+        let omega = Vector3::new(0.02, -0.03, 0.1);
+        let by_rows = law.unsaturated_torque_of(&rows_of(&d), &d_cmd.rows, &[omega.x, omega.y, omega.z], 12.0);
+        let dbar = d_cmd.angles.to_matrix();
+        let eps = Vector3::from(Euler123::from_matrix(&(d * dbar.transpose())).to_array());
+        let j = Matrix3::from_diagonal(&Vector3::from(law.inertia_kg_m2));
+        let expected = -e3().cross(&d.column(2).into_owned()) * (0.85 * 62.6)
+            + omega.cross(&(j * omega))
+            + omega.cross(&e3()) * (0.001 * 12.0)
+            - j * (Matrix3::from_diagonal(&Vector3::from(law.k3)) * eps
+                + Matrix3::from_diagonal(&Vector3::from(law.k4)) * omega);
+        assert!(
+            (Vector3::from(by_rows) - expected).norm() < 1e-13,
+            "{by_rows:?} vs {expected}"
+        );
+    }
+
     fn law() -> AttitudeLaw {
         AttitudeLaw {
-            inertia: Matrix3::from_diagonal(&Vector3::new(2.0633, 2.0651, 1.9556)),
+            inertia_kg_m2: [2.0633, 2.0651, 1.9556],
             rotor_inertia_kg_m2: 0.001,
             lift_n: 62.6,
             cb_above_cm_m: 0.85,
-            k3: Matrix3::from_diagonal(&Vector3::new(20.0, 50.0, 1.0)),
-            k4: Matrix3::from_diagonal(&Vector3::new(10.0, 20.0, 1.0)),
-            torque_max_n_m: Vector3::new(16.3, 14.1, 0.58),
+            k3: [20.0, 50.0, 1.0],
+            k4: [10.0, 20.0, 1.0],
+            torque_max_n_m: [16.3, 14.1, 0.58],
         }
     }
 

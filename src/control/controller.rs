@@ -3,7 +3,7 @@
 //! per controller sample.
 
 use super::allocation::Allocation;
-use super::attitude::{AttitudeLaw, attitude_command};
+use super::attitude::{AttitudeCommand, AttitudeLaw, rows_of};
 use super::mission::Reference;
 use super::position::PositionLaw;
 use crate::frames::Euler123;
@@ -51,10 +51,6 @@ pub struct Controller {
     previous_cmd_rad_s: Vector6<f64>,
 }
 
-fn diag(x: [f64; 3]) -> Matrix3<f64> {
-    Matrix3::from_diagonal(&Vector3::from(x))
-}
-
 impl Controller {
     /// Validates the parameters and precomputes the design model at the
     /// controller's nominal ambient.
@@ -67,19 +63,19 @@ impl Controller {
             mass_kg: design.mass_kg,
             lift_n: design.lift_n,
             gravity_m_s2: v.gravity_m_s2,
-            k1: diag(params.k1),
-            k2: diag(params.k2),
-            force_min_n: params.force_min_n.into(),
-            force_max_n: params.force_max_n.into(),
+            k1: params.k1,
+            k2: params.k2,
+            force_min_n: params.force_min_n,
+            force_max_n: params.force_max_n,
         };
         let attitude = AttitudeLaw {
-            inertia: diag(v.inertia_kg_m2),
+            inertia_kg_m2: v.inertia_kg_m2,
             rotor_inertia_kg_m2: v.rotor_inertia_kg_m2,
             lift_n: design.lift_n,
             cb_above_cm_m: v.cb_above_cm_m,
-            k3: diag(params.k3),
-            k4: diag(params.k4),
-            torque_max_n_m: params.torque_max_n_m.into(),
+            k3: params.k3,
+            k4: params.k4,
+            torque_max_n_m: params.torque_max_n_m,
         };
         let allocation = Allocation::new(v.arm_length_m, v.k_f, v.k_tau, v.omega_max_rad_s)?;
         let hover = design.hover_rotor_speed_rad_s;
@@ -140,22 +136,23 @@ impl Controller {
         let force_cmd_g_n = self
             .position
             .force_command_n(&reference.position_m, &y.position_m, &y.velocity_m_s);
-        let (force_magnitude_cmd_n, attitude_cmd) = attitude_command(&force_cmd_g_n, reference.heading_rad);
-        let torque_cmd_b_n_m = self.attitude.torque_command_n_m(
-            &y.attitude,
-            &attitude_cmd.to_matrix(),
-            &y.body_rate_rad_s,
+        let attitude_cmd = AttitudeCommand::new(&force_cmd_g_n, reference.heading_rad);
+        let om = &y.body_rate_rad_s;
+        let torque_cmd_b_n_m = Vector3::from(self.attitude.torque_command_of(
+            &rows_of(&y.attitude),
+            &attitude_cmd.rows,
+            &[om.x, om.y, om.z],
             signed_sum(&self.previous_cmd_rad_s),
-        );
+        ));
         let rotor_speed_cmd_rad_s = self
             .allocation
-            .rotor_speeds_rad_s(force_magnitude_cmd_n, &torque_cmd_b_n_m);
+            .rotor_speeds_rad_s(attitude_cmd.force_magnitude_n, &torque_cmd_b_n_m);
         ControllerOutput {
             rotor_speed_cmd_rad_s,
             force_cmd_g_n,
-            force_magnitude_cmd_n,
+            force_magnitude_cmd_n: attitude_cmd.force_magnitude_n,
             torque_cmd_b_n_m,
-            attitude_cmd,
+            attitude_cmd: attitude_cmd.angles,
         }
     }
 }

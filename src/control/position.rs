@@ -1,8 +1,7 @@
 //! Saturated position law (32)-(35).
 
-use super::saturation::saturate_box;
-use crate::frames::e3;
-use nalgebra::{Matrix3, Vector3};
+use super::saturation::saturate;
+use nalgebra::Vector3;
 
 /// The position controller's data: design mass and lift, gains and force box.
 #[derive(Debug, Clone, Copy, serde::Serialize, serde::Deserialize)]
@@ -13,26 +12,33 @@ pub struct PositionLaw {
     pub lift_n: f64,
     /// Gravitational acceleration `g`, m/s^2.
     pub gravity_m_s2: f64,
-    /// `K1` (diagonal), 1/s^2.
-    pub k1: Matrix3<f64>,
-    /// `K2` (diagonal), 1/s.
-    pub k2: Matrix3<f64>,
+    /// Diagonal of `K1`, 1/s^2.
+    pub k1: [f64; 3],
+    /// Diagonal of `K2`, 1/s.
+    pub k2: [f64; 3],
     /// `F_min` in `S_G`, N.
-    pub force_min_n: Vector3<f64>,
+    pub force_min_n: [f64; 3],
     /// `F_max` in `S_G`, N.
-    pub force_max_n: Vector3<f64>,
+    pub force_max_n: [f64; 3],
 }
 
 impl PositionLaw {
-    /// `gamma_p` of (33): `(m g - V g rho_air) e3 + m K1 (rbar - r) - m K2 v`, N.
+    /// `gamma_p` of (33): `(m g - V g rho_air) e3 + m K1 (rbar - r) - m K2 v`, N,
+    /// component by component (`K1`, `K2` are diagonal).
     pub fn unsaturated_force_n(
         &self,
         reference_m: &Vector3<f64>,
         position_m: &Vector3<f64>,
         velocity_m_s: &Vector3<f64>,
     ) -> Vector3<f64> {
-        e3() * (self.mass_kg * self.gravity_m_s2 - self.lift_n) + self.k1 * (reference_m - position_m) * self.mass_kg
-            - self.k2 * velocity_m_s * self.mass_kg
+        let m = self.mass_kg;
+        let gain = |i: usize| self.k1[i] * (reference_m[i] - position_m[i]) * m - self.k2[i] * velocity_m_s[i] * m;
+        Vector3::new(
+            gain(0),
+            gain(1),
+            (m * self.gravity_m_s2 - self.lift_n) + self.k1[2] * (reference_m[2] - position_m[2]) * m
+                - self.k2[2] * velocity_m_s[2] * m,
+        )
     }
 
     /// Force command `Fbar_G = sigma_[F_min, F_max](gamma_p)` (32), N in `S_G`.
@@ -42,10 +48,42 @@ impl PositionLaw {
         position_m: &Vector3<f64>,
         velocity_m_s: &Vector3<f64>,
     ) -> Vector3<f64> {
-        saturate_box(
-            &self.unsaturated_force_n(reference_m, position_m, velocity_m_s),
-            &self.force_min_n,
-            &self.force_max_n,
-        )
+        let gamma = self.unsaturated_force_n(reference_m, position_m, velocity_m_s);
+        Vector3::from_fn(|i, _| saturate(gamma[i], self.force_min_n[i], self.force_max_n[i]))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn law() -> PositionLaw {
+        PositionLaw {
+            mass_kg: 10.0,
+            lift_n: 60.0,
+            gravity_m_s2: 9.81,
+            k1: [0.5, 0.2, 0.7],
+            k2: [2.0, 1.0, 3.0],
+            force_min_n: [-5.8, -5.8, 2.7],
+            force_max_n: [5.8, 5.8, 54.6],
+        }
+    }
+
+    #[test]
+    fn each_axis_of_33_has_its_own_gains_and_the_weight_acts_on_z_only() {
+        let law = law();
+        let r = Vector3::new(1.0, 2.0, 3.0);
+        let p = Vector3::new(0.5, 2.5, 2.0);
+        let v = Vector3::new(0.1, -0.2, 0.3);
+        let g = law.unsaturated_force_n(&r, &p, &v);
+        let expected = Vector3::new(
+            10.0 * 0.5 * 0.5 - 10.0 * 2.0 * 0.1,
+            10.0 * 0.2 * -0.5 - 10.0 * 1.0 * -0.2,
+            (98.1 - 60.0) + 10.0 * 0.7 * 1.0 - 10.0 * 3.0 * 0.3,
+        );
+        assert!((g - expected).norm() < 1e-12, "{g} vs {expected}");
+        // Far away: every component saturates at its own bound (32).
+        let f = law.force_command_n(&Vector3::new(-100.0, 100.0, 100.0), &p, &v);
+        assert_eq!(f, Vector3::new(-5.8, 5.8, 54.6));
     }
 }
