@@ -159,6 +159,98 @@ impl Mission {
     }
 }
 
+/// One leg of a [`Timeline`]: the numbers [`Mission::reference`] derives from
+/// the leg, computed once in the same order of operations.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+struct TimedLeg {
+    from_m: Vector3<f64>,
+    to_m: Vector3<f64>,
+    /// `to - from`, m.
+    delta_m: Vector3<f64>,
+    heading_rad: f64,
+    /// Start of the move, s (the running sum `leg_start` of the loop).
+    start_s: f64,
+    /// Duration of the move `|to - from| / speed`, s.
+    move_s: f64,
+    /// `start + move`, s.
+    move_end_s: f64,
+    /// `start + move + hold`, s.
+    hold_end_s: f64,
+}
+
+/// A [`Mission`] with each leg's length, duration and start time computed
+/// once, so that the reference at a controller sample costs comparisons, one
+/// division and three multiply-adds instead of a square root and a division
+/// per leg. [`Timeline::reference`] equals [`Mission::reference`] bit for bit.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Timeline {
+    start: Reference,
+    legs: Vec<TimedLeg>,
+    end: Reference,
+}
+
+impl Timeline {
+    /// The timeline of `mission`.
+    pub fn new(mission: &Mission) -> Self {
+        let mut from = Vector3::from(mission.start_m);
+        let mut heading = mission.start_heading_rad;
+        let start = Reference {
+            position_m: from,
+            heading_rad: heading,
+        };
+        let mut leg_start = 0.0;
+        let mut legs = Vec::with_capacity(mission.legs.len());
+        for leg in &mission.legs {
+            let to = Vector3::from(leg.target_m);
+            let move_s = (to - from).norm() / leg.speed_m_s;
+            heading = leg.heading_rad;
+            legs.push(TimedLeg {
+                from_m: from,
+                to_m: to,
+                delta_m: to - from,
+                heading_rad: heading,
+                start_s: leg_start,
+                move_s,
+                move_end_s: leg_start + move_s,
+                hold_end_s: leg_start + move_s + leg.hold_s,
+            });
+            leg_start += move_s + leg.hold_s;
+            from = to;
+        }
+        Self {
+            start,
+            legs,
+            end: Reference {
+                position_m: from,
+                heading_rad: heading,
+            },
+        }
+    }
+
+    /// [`Mission::reference`] at `t_s`.
+    pub fn reference(&self, t_s: f64) -> Reference {
+        if t_s <= 0.0 || self.legs.is_empty() {
+            return self.start;
+        }
+        for leg in &self.legs {
+            if t_s < leg.move_end_s {
+                let fraction = (t_s - leg.start_s) / leg.move_s;
+                return Reference {
+                    position_m: leg.from_m + leg.delta_m * fraction,
+                    heading_rad: leg.heading_rad,
+                };
+            }
+            if t_s < leg.hold_end_s {
+                return Reference {
+                    position_m: leg.to_m,
+                    heading_rad: leg.heading_rad,
+                };
+            }
+        }
+        self.end
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -179,6 +271,36 @@ mod tests {
         assert_eq!(at(200.0), Vector3::new(0.0, 0.0, 5.0));
         let times = m.leg_times_s();
         assert_eq!(times[1], (30.0, 40.0, 60.0));
+    }
+
+    #[test]
+    fn the_timeline_gives_the_missions_reference_bit_for_bit() {
+        let mut zigzag = Mission {
+            start_heading_rad: 0.3,
+            ..Mission::default()
+        };
+        zigzag.legs[1].heading_rad = -1.2;
+        zigzag.legs[2].speed_m_s = 0.37;
+        zigzag.legs[3].hold_s = 0.0;
+        zigzag.legs[4].target_m = [-1.3, 2.9, 7.7];
+        for mission in [Mission::default(), zigzag, Mission::hold([1.0, 2.0, 3.0], 0.5, 4.0)] {
+            let timeline = Timeline::new(&mission);
+            let edges: Vec<f64> = mission
+                .leg_times_s()
+                .iter()
+                .flat_map(|&(a, b, c)| [a, b, c])
+                .flat_map(|t| [t, t * (1.0 - 1e-16), t * (1.0 + 1e-16), t - 1e-9, t + 1e-9])
+                .collect();
+            let grid = (0..=170_000).map(|k| k as f64 * 1e-3 - 5.0);
+            for t in grid.chain(edges) {
+                assert_eq!(timeline.reference(t), mission.reference(t), "t = {t}");
+            }
+        }
+        let empty = Mission {
+            legs: Vec::new(),
+            ..Mission::default()
+        };
+        assert_eq!(Timeline::new(&empty).reference(3.0), empty.reference(3.0));
     }
 
     #[test]

@@ -11,5 +11,5 @@ pub mod sampled;
 pub mod saturation;
 
 pub use controller::{Controller, ControllerOutput, Measurement};
-pub use mission::{Leg, Mission, Reference};
+pub use mission::{Leg, Mission, Reference, Timeline};
 pub use sampled::SampledController;

@@ -8,7 +8,7 @@
 //! controller's sampling.
 
 use super::history::{History, Sample};
-use crate::control::{Controller, ControllerOutput, Measurement, Mission, Reference, SampledController};
+use crate::control::{Controller, ControllerOutput, Measurement, Mission, Reference, SampledController, Timeline};
 use crate::numerics::is_close;
 use crate::params::{Ambient, ControllerParams, ParamError, VehicleParams, check_positive};
 use crate::physics::{Plant, PlantInput, PlantState};
@@ -89,7 +89,7 @@ impl From<ParamError> for SimError {
 pub struct ClosedLoop {
     plant: Plant,
     controller: SampledController,
-    mission: Mission,
+    timeline: Timeline,
     h_s: f64,
     state: PlantState,
     start_time_s: f64,
@@ -115,7 +115,7 @@ impl ClosedLoop {
         let plant = Plant::new(config.vehicle.clone(), ambient)?;
         plant.balance().require_hover(config.vehicle.omega_max_rad_s)?;
         let controller = Controller::new(config.controller.clone())?;
-        let mission = config.mission.clone();
+        let mission = &config.mission;
         let state = PlantState::at_rest(
             Vector3::from(mission.start_m),
             mission.start_heading_rad,
@@ -130,7 +130,7 @@ impl ClosedLoop {
         let mut cl = Self {
             plant,
             controller,
-            mission,
+            timeline: Timeline::new(mission),
             h_s: config.integration_step_s,
             state,
             start_time_s,
@@ -183,7 +183,7 @@ impl ClosedLoop {
     fn sample_if_due(&mut self) {
         if self.controller.is_due(self.time_s) {
             let t_k = self.controller.next_sample_time_s();
-            let reference = self.mission.reference(t_k - self.start_time_s);
+            let reference = self.timeline.reference(t_k - self.start_time_s);
             let y = Measurement {
                 position_m: self.state.position(),
                 velocity_m_s: self.state.velocity(),
