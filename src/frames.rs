@@ -112,17 +112,18 @@ pub fn quaternion_rate(q: &Quaternion<f64>, body_rate: &Vector3<f64>) -> Quatern
 }
 
 /// [`quaternion_rate`] on components `q = (q_x, q_y, q_z, q_w)`, returning
-/// `dq/dt` in the same order: the Hamilton product `q (Omega, 0)` written out,
-/// then halved.
+/// `dq/dt` in the same order: the Hamilton product `q (Omega / 2, 0)` written
+/// out.
 #[inline]
 pub fn quaternion_rate_components(q: &[f64; 4], body_rate: &[f64; 3]) -> [f64; 4] {
+    // Halving the rate first is exact (a power of two), one product instead of four.
     let [x, y, z, w] = *q;
-    let [p, r, t] = *body_rate;
+    let [p, r, t] = body_rate.map(|c| 0.5 * c);
     [
-        0.5 * (w * p + y * t - z * r),
-        0.5 * (w * r - x * t + z * p),
-        0.5 * (w * t + x * r - y * p),
-        0.5 * (-(x * p) - y * r - z * t),
+        w * p + y * t - z * r,
+        w * r - x * t + z * p,
+        w * t + x * r - y * p,
+        -(x * p) - y * r - z * t,
     ]
 }
 

@@ -12,23 +12,20 @@
 use super::added_mass::AddedMass;
 use super::balance::StaticBalance;
 use super::generalized_mass::BlockInverse;
+use super::rotors::HexagonEfforts;
 use crate::params::VehicleParams;
-use nalgebra::Matrix4x6;
 
 /// The derivative's constants (SI units).
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct DerivativeCoefficients {
-    /// Thrust coefficient `k_f` (2), N s^2/rad^2.
-    pub k_f: f64,
     /// Rotor speed coefficient `k_omega` (4).
     pub k_omega: f64,
     /// Command bound `wbar_max` (4), rad/s.
     pub omega_max_rad_s: f64,
     /// Rotor time constant `tau_omega` (4), s.
     pub tau_omega_s: f64,
-    /// The columns of the effort matrix `F` (6): per newton of rotor `i`'s
-    /// thrust, `[1, T_x (m), T_y (m), T_z (m)]`.
-    pub effort_columns: [[f64; 4]; 6],
+    /// Thrust and torques (2)-(3), (6) of the rotor speeds.
+    pub efforts: HexagonEfforts,
     /// Rotor inertia `J_r`, kg m^2.
     pub rotor_inertia_kg_m2: f64,
     /// Principal inertia `J` (diagonal), kg m^2.
@@ -58,17 +55,15 @@ impl DerivativeCoefficients {
     pub fn new(
         params: &VehicleParams,
         balance: &StaticBalance,
-        effort: &Matrix4x6<f64>,
+        efforts: HexagonEfforts,
         added_mass: &AddedMass,
         inverse: BlockInverse,
     ) -> Self {
-        let column = |i: usize| std::array::from_fn(|r| effort[(r, i)]);
         Self {
-            k_f: params.k_f,
             k_omega: params.k_omega,
             omega_max_rad_s: params.omega_max_rad_s,
             tau_omega_s: params.tau_omega_s,
-            effort_columns: std::array::from_fn(column),
+            efforts,
             rotor_inertia_kg_m2: params.rotor_inertia_kg_m2,
             inertia_kg_m2: params.inertia_kg_m2,
             net_lift_n: balance.lift_n - balance.mass_kg * params.gravity_m_s2,
@@ -130,13 +125,11 @@ mod tests {
         // docs/model.md section 9: m g - F_b = 38.15 N.
         assert!((k.net_lift_n + 38.15).abs() < 0.01, "{}", k.net_lift_n);
         assert_eq!(k.restoring_n_m, 0.85 * plant.lift_n());
-        // The columns of (6): rotor 1 at l (cos 30, sin 30) spinning about -z_B.
-        let k_m = params.k_tau / params.k_f;
-        let s3 = 3f64.sqrt() / 2.0;
-        let c = k.effort_columns[0];
-        assert_eq!((c[0], c[1], c[3]), (1.0, 0.5, k_m));
-        assert!((c[2] + s3).abs() < 1e-15, "{c:?}");
-        let c = k.effort_columns[5];
-        assert_eq!((c[0], c[1], c[2], c[3]), (1.0, 1.0, -0.0, -k_m));
+        // The lever arms of (6) times k_f: l/2, l, l sqrt(3)/2 and k = k_tau/k_f.
+        let e = &k.efforts;
+        let kf = params.k_f;
+        assert_eq!((e.thrust, e.half_arm, e.arm), (kf, kf * 0.5, kf));
+        assert!((e.pitch_arm / kf - 3f64.sqrt() / 2.0).abs() < 1e-15);
+        assert!((e.yaw - params.k_tau).abs() < 1e-20);
     }
 }

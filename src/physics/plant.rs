@@ -31,7 +31,7 @@ use super::atmosphere::Densities;
 use super::balance::StaticBalance;
 use super::coefficients::DerivativeCoefficients;
 use super::generalized_mass::BlockInverse;
-use super::rotors::{effort_matrix, signed_sum_of};
+use super::rotors::{HexagonEfforts, effort_matrix, signed_sum_of};
 use crate::frames::{
     Euler123, attitude_matrix_from_quaternion, attitude_rows, quaternion_from_attitude_matrix,
     quaternion_rate_components,
@@ -154,14 +154,15 @@ impl PlantInput {
 }
 
 /// A [`PlantInput`] as the derivative uses it over a step in which it is
-/// held: the rotor speed each rotor settles to, `k_omega sigma(wbar)` of (4)
-/// (rad/s), and the disturbances as arrays.
+/// held, with what is constant over the step added up once: the rotor speed
+/// each rotor settles to, `k_omega sigma(wbar)` of (4) (rad/s), the ground-frame
+/// force that does not depend on the state, and the disturbance torque.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct HeldInput {
     /// `k_omega wbar_i` with `wbar_i` clamped to `[0, wbar_max]`, rad/s.
     pub rotor_target_rad_s: [f64; 6],
-    /// `F_d` in `S_G`, N.
-    pub disturbance_force_g_n: [f64; 3],
+    /// `F_d + (F_b - m g) e3` in `S_G`, N: disturbance, lift and weight.
+    pub external_force_g_n: [f64; 3],
     /// `T_d` in `S_B`, N m.
     pub disturbance_torque_b_n_m: [f64; 3],
 }
@@ -188,8 +189,20 @@ impl Plant {
         let inertia = Matrix3::from_diagonal(&Vector3::from(params.inertia_kg_m2));
         let effort = effort_matrix(params.arm_length_m, params.k_tau / params.k_f);
         let added_mass = AddedMass::new(1.0, 0.5, 0.0, 0.0);
-        let identity = BlockInverse::from_dense(&Matrix6::identity()).expect("the identity is block-diagonal");
-        let coefficients = DerivativeCoefficients::new(&params, &balance, &effort, &added_mass, identity);
+        let efforts = HexagonEfforts::new(&effort, params.k_f).ok_or_else(|| {
+            ParamError::new(
+                "vehicle.arm_length_m",
+                params.arm_length_m,
+                "gives no hexagon effort matrix (6)",
+            )
+        })?;
+        let identity = BlockInverse {
+            surge_pitch: [[1.0, 0.0], [0.0, 1.0]],
+            sway_roll: [[1.0, 0.0], [0.0, 1.0]],
+            heave: 1.0,
+            yaw: 1.0,
+        };
+        let coefficients = DerivativeCoefficients::new(&params, &balance, efforts, &added_mass, identity);
         let mut plant = Self {
             params,
             ambient,
@@ -241,7 +254,8 @@ impl Plant {
                 "gives a generalized mass whose inverse couples more than (surge, pitch) and (sway, roll)",
             )
         })?;
-        self.coefficients = DerivativeCoefficients::new(&self.params, &balance, &self.effort, &added_mass, inverse);
+        self.coefficients =
+            DerivativeCoefficients::new(&self.params, &balance, self.coefficients.efforts, &added_mass, inverse);
         self.ambient = ambient;
         self.balance = balance;
         self.added_mass = added_mass;
@@ -323,7 +337,11 @@ impl Plant {
         let cmd = &input.rotor_speed_cmd_rad_s;
         HeldInput {
             rotor_target_rad_s: std::array::from_fn(|i| k.k_omega * cmd[i].clamp(0.0, k.omega_max_rad_s)),
-            disturbance_force_g_n: input.disturbance_force_g_n.into(),
+            external_force_g_n: [
+                input.disturbance_force_g_n.x,
+                input.disturbance_force_g_n.y,
+                input.disturbance_force_g_n.z + k.net_lift_n,
+            ],
             disturbance_torque_b_n_m: input.disturbance_torque_b_n_m.into(),
         }
     }
@@ -344,16 +362,7 @@ impl Plant {
 
         // Rotors (4) and their efforts (2)-(3), (5)-(6).
         let w_dot: [f64; 6] = std::array::from_fn(|i| (u.rotor_target_rad_s[i] - w[i]) / k.tau_omega_s);
-        let f: [f64; 6] = std::array::from_fn(|i| k.k_f * w[i] * w[i]);
-        // [F_c; T_c] = F f (6), column after column.
-        let columns = &k.effort_columns;
-        let mut efforts = columns[0].map(|c| c * f[0]);
-        for i in 1..6 {
-            for r in 0..4 {
-                efforts[r] += columns[i][r] * f[i];
-            }
-        }
-        let [thrust_n, t_c @ ..] = efforts;
+        let [thrust_n, t_c @ ..] = k.efforts.efforts(&w);
         let rotor_momentum_z = k.rotor_inertia_kg_m2 * signed_sum_of(&w);
         let rotor_reaction_z = -k.rotor_inertia_kg_m2 * signed_sum_of(&w_dot);
 
@@ -372,13 +381,14 @@ impl Plant {
         ];
         let transport = cross(&om, &v_b); // from dv_B/dt = D dv_G/dt - Omega x v_B
 
-        // Everything else in (13), rotated into S_B.
-        let f_d_b = mat_vec(&d, &u.disturbance_force_g_n);
+        // Everything else in (13), rotated into S_B; lift, weight and F_d
+        // together, D (F_d + (F_b - m g) e3), since D e3 = up_b.
+        let external_b = mat_vec(&d, &u.external_force_g_n);
         let om_x_p_lin = cross(&om, &p_lin);
         let force_b = [
-            up_b[0] * k.net_lift_n + f_d_b[0] + k.m11[0] * transport[0] - om_x_p_lin[0],
-            up_b[1] * k.net_lift_n + f_d_b[1] + k.m11[1] * transport[1] - om_x_p_lin[1],
-            thrust_n + up_b[2] * k.net_lift_n + f_d_b[2] + k.m11[2] * transport[2] - om_x_p_lin[2],
+            external_b[0] + k.m11[0] * transport[0] - om_x_p_lin[0],
+            external_b[1] + k.m11[1] * transport[1] - om_x_p_lin[1],
+            thrust_n + external_b[2] + k.m11[2] * transport[2] - om_x_p_lin[2],
         ];
         // Everything else in (17); the restoring torque (9) is d F_b e3 x D e3.
         let j = &k.inertia_kg_m2;
