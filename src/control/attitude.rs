@@ -12,6 +12,7 @@
 
 use super::saturation::saturate;
 use crate::frames::Euler123;
+use crate::numerics::angles::atan2;
 use nalgebra::{Matrix3, Vector3};
 
 /// The attitude command of one sample: magnitude, angles and matrix.
@@ -36,7 +37,7 @@ impl AttitudeCommand {
             force_cmd_g_n.z / magnitude,
         ];
         let angles = Euler123 {
-            phi: (-n2).atan2(n3),
+            phi: atan2(-n2, n3),
             theta: n1.clamp(-1.0, 1.0).asin(),
             psi: heading_cmd_rad,
         };
@@ -87,14 +88,15 @@ pub struct AttitudeLaw {
 }
 
 /// The 1-2-3 angles (rad) of `A B^T` for row-major `A`, `B`, from the five
-/// entries that [`Euler123::from_matrix`] reads: `(A B^T)_ij = a_i . b_j`.
+/// entries that [`Euler123::from_matrix`] reads: `(A B^T)_ij = a_i . b_j`
+/// (with the `atan2` of [`crate::numerics::angles`]).
 #[inline]
 fn euler_of_a_bt(a: &[[f64; 3]; 3], b: &[[f64; 3]; 3]) -> [f64; 3] {
     let dot = |i: usize, j: usize| a[i][0] * b[j][0] + a[i][1] * b[j][1] + a[i][2] * b[j][2];
     [
-        (-dot(2, 1)).atan2(dot(2, 2)),
+        atan2(-dot(2, 1), dot(2, 2)),
         dot(2, 0).clamp(-1.0, 1.0).asin(),
-        (-dot(1, 0)).atan2(dot(0, 0)),
+        atan2(-dot(1, 0), dot(0, 0)),
     ]
 }
 

@@ -1,6 +1,8 @@
 //! Numerical building blocks shared by the physics, the simulator and the FMI
-//! layer: the fixed-step integrator and the one rule for comparing instants.
+//! layer: the fixed-step integrator, the one rule for comparing instants and
+//! the controller's `atan2`.
 
+pub mod angles;
 pub mod rk4;
 pub mod time;
 
