@@ -32,11 +32,26 @@ pub fn step_array<const N: usize>(x: &[f64; N], h: f64, f: impl Fn(&[f64; N]) ->
 /// of `dt / n <= h_max`; a `dt` that [`is_close`] to a multiple of `h_max` is
 /// not split further by rounding. Returns `(n, dt / n)`.
 pub fn substeps(dt_s: f64, h_max_s: f64) -> (u64, f64) {
-    let mut n = (dt_s / h_max_s).ceil().max(1.0);
+    let mut n = ceil(dt_s / h_max_s).max(1.0);
     if n > 1.0 && is_close((n - 1.0) * h_max_s, dt_s) {
         n -= 1.0;
     }
     (n as u64, dt_s / n)
+}
+
+/// `x.ceil()`, without the library call that baseline x86-64 (no SSE4.1
+/// `roundsd`) makes for it: on `(0, 2^52)` through the truncating conversion
+/// to an integer; elsewhere (zeros, negative, every `f64` from 2^52 on is an
+/// integer, NaN) by `f64::ceil`.
+#[inline]
+fn ceil(x: f64) -> f64 {
+    const EXACT: f64 = 4_503_599_627_370_496.0; // 2^52
+    if x > 0.0 && x < EXACT {
+        let whole = x as u64 as f64;
+        if whole < x { whole + 1.0 } else { whole }
+    } else {
+        x.ceil()
+    }
 }
 
 #[cfg(test)]
@@ -76,6 +91,38 @@ mod tests {
         let by_hand: [f64; 3] = std::array::from_fn(|i| x[i] + (k1[i] + (k2[i] + k3[i]) * 2.0 + k4[i]) * (h / 6.0));
         assert_eq!(step_array(&x, h, f), by_hand);
         assert_eq!(by_vector.data.0[0], by_hand);
+    }
+
+    #[test]
+    fn ceil_is_f64_ceil() {
+        let two52 = 4_503_599_627_370_496.0f64;
+        let mut values = vec![
+            0.0,
+            -0.0,
+            1e-300,
+            0.5,
+            1.0,
+            1.0 + f64::EPSILON,
+            2.0,
+            9.999_999_999_999_998,
+            10.0,
+            1e15 + 0.5,
+        ];
+        values.extend([
+            two52 - 0.5,
+            two52,
+            two52 + 2.0,
+            1e300,
+            f64::INFINITY,
+            -0.5,
+            -3.5,
+            f64::NEG_INFINITY,
+        ]);
+        values.extend((0..10_000).map(|i| i as f64 * 0.0137));
+        for x in values {
+            assert_eq!(ceil(x).to_bits(), x.ceil().to_bits(), "ceil({x})");
+        }
+        assert!(ceil(f64::NAN).is_nan());
     }
 
     #[test]

@@ -419,16 +419,23 @@ impl Plant {
     /// `n = ceil(dt / h_max)` equal substeps, renormalising the quaternion
     /// after each. `dt_s` may be any positive length.
     pub fn advance(&self, state: &PlantState, input: &PlantInput, dt_s: f64, h_max_s: f64) -> PlantState {
-        let mut x = state.vector.data.0[0];
         let held = self.hold(input);
         let (n, h) = crate::numerics::rk4::substeps(dt_s, h_max_s);
-        for _ in 0..n {
-            x = crate::numerics::rk4::step_array(&x, h, |v| self.derivative_of(v, &held));
-            normalize_quaternion(&mut x);
+        let mut x = self.rk4_step(&state.vector.data.0[0], h, &held);
+        for _ in 1..n {
+            x = self.rk4_step(&x, h, &held);
         }
         PlantState {
             vector: SVector::from(x),
         }
+    }
+
+    /// One RK4 step of length `h_s` and the renormalisation of its quaternion.
+    #[inline]
+    fn rk4_step(&self, x: &[f64; STATE_DIM], h_s: f64, held: &HeldInput) -> [f64; STATE_DIM] {
+        let mut next = crate::numerics::rk4::step_array(x, h_s, |v| self.derivative_of(v, held));
+        normalize_quaternion(&mut next);
+        next
     }
 }
 
