@@ -1,7 +1,7 @@
 # The project's commands. `make uq` and `make test` do all their own set-up.
 CARGO ?= cargo
 
-.PHONY: uq test lint rust-test python-test fmus venv descriptions bench clean
+.PHONY: uq test lint rust-test python-test fmus venv descriptions bench instructions clean
 
 VENV := .venv
 PYTHON := $(VENV)/bin/python
@@ -46,6 +46,10 @@ rust-test:
 ## bench: the criterion scenes (not part of test).
 bench:
 	$(CARGO) bench --locked --bench airship
+
+## instructions: the deterministic benchmark, instruction counts under callgrind (not part of test).
+instructions:
+	tools/instruction_count.sh
 
 clean:
 	$(CARGO) clean
