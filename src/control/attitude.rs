@@ -30,7 +30,8 @@ impl AttitudeCommand {
     /// From the force command `Fbar_G` (N, `S_G`, with `Fbar_G_3 > 0`) and the
     /// heading command `psibar` (rad), (39)-(42).
     pub fn new(force_cmd_g_n: &Vector3<f64>, heading_cmd_rad: f64) -> Self {
-        let magnitude = force_cmd_g_n.norm();
+        let f = force_cmd_g_n;
+        let magnitude = (f.x * f.x + f.y * f.y + f.z * f.z).sqrt();
         let [n1, n2, n3] = [
             force_cmd_g_n.x / magnitude,
             force_cmd_g_n.y / magnitude,

@@ -22,8 +22,8 @@ pub struct DerivativeCoefficients {
     pub k_omega: f64,
     /// Command bound `wbar_max` (4), rad/s.
     pub omega_max_rad_s: f64,
-    /// Rotor time constant `tau_omega` (4), s.
-    pub tau_omega_s: f64,
+    /// Inverse rotor time constant `1 / tau_omega` (4), 1/s.
+    pub inverse_tau_omega_per_s: f64,
     /// Thrust and torques (2)-(3), (6) of the rotor speeds.
     pub efforts: HexagonEfforts,
     /// Rotor inertia `J_r`, kg m^2.
@@ -62,7 +62,7 @@ impl DerivativeCoefficients {
         Self {
             k_omega: params.k_omega,
             omega_max_rad_s: params.omega_max_rad_s,
-            tau_omega_s: params.tau_omega_s,
+            inverse_tau_omega_per_s: 1.0 / params.tau_omega_s,
             efforts,
             rotor_inertia_kg_m2: params.rotor_inertia_kg_m2,
             inertia_kg_m2: params.inertia_kg_m2,

@@ -21,10 +21,11 @@
 //!
 //! # The hot path
 //! [`Plant::derivative`] is written as plain `f64` arithmetic on arrays, every
-//! sum in a fixed left-to-right order and no transcendental function but the
-//! one division of `2/|q|^2`, so that a lane-wise (SIMD) copy of it can give
-//! the same bits. The constant rotor command is clamped once per
-//! [`Plant::advance`] ([`HeldInput`]), not once per evaluation.
+//! sum in a fixed left-to-right order, without any transcendental function or
+//! square root and with one division (`2/|q|^2`), so that a lane-wise (SIMD)
+//! copy of it gives the same bits. What is constant over a
+//! step is prepared once per [`Plant::advance`] ([`HeldInput`]), not once per
+//! evaluation.
 
 use super::added_mass::AddedMass;
 use super::atmosphere::Densities;
@@ -361,7 +362,7 @@ impl Plant {
         let w: [f64; 6] = std::array::from_fn(|i| x[13 + i]);
 
         // Rotors (4) and their efforts (2)-(3), (5)-(6).
-        let w_dot: [f64; 6] = std::array::from_fn(|i| (u.rotor_target_rad_s[i] - w[i]) / k.tau_omega_s);
+        let w_dot: [f64; 6] = std::array::from_fn(|i| (u.rotor_target_rad_s[i] - w[i]) * k.inverse_tau_omega_per_s);
         let [thrust_n, t_c @ ..] = k.efforts.efforts(&w);
         let rotor_momentum_z = k.rotor_inertia_kg_m2 * signed_sum_of(&w);
         let rotor_reaction_z = -k.rotor_inertia_kg_m2 * signed_sum_of(&w_dot);
