@@ -2,7 +2,7 @@
 CARGO ?= cargo
 
 .PHONY: uq test lint rust-lint python-lint rust-test python-test importer-test rust-fmi-test importer-table \
-	fmus build-tools venv descriptions bench bench-uq mutants clean
+	fmus build-tools venv descriptions bench bench-uq instructions mutants clean
 
 VENV := .venv
 PYTHON := $(VENV)/bin/python
@@ -122,13 +122,9 @@ rust-test:
 bench:
 	$(CARGO) bench --locked --bench airship
 
-## bench-uq: wall time of the default studies, FMPy's per-step overhead, profile.
-bench-uq: fmus venv
-	$(PYTHON) python/benchmarks/bench_uq.py
-
-## mutants: break guarded lines on purpose and check their tests fail (not part of test).
-mutants: venv
-	$(PYTHON) tools/mutants.py
+## instructions: the deterministic benchmark, instruction counts under callgrind (not part of test).
+instructions:
+	tools/instruction_count.sh
 
 clean:
 	$(CARGO) clean
