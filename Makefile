@@ -122,9 +122,17 @@ rust-test:
 bench:
 	$(CARGO) bench --locked --bench airship
 
+## bench-uq: wall time of the default studies, FMPy's per-step overhead, profile.
+bench-uq: fmus venv
+	$(PYTHON) python/benchmarks/bench_uq.py
+
 ## instructions: the deterministic benchmark, instruction counts under callgrind (not part of test).
 instructions:
 	tools/instruction_count.sh
+
+## mutants: break guarded lines on purpose and check their tests fail (not part of test).
+mutants: venv
+	$(PYTHON) tools/mutants.py
 
 clean:
 	$(CARGO) clean
