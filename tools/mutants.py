@@ -45,8 +45,8 @@ MUTATIONS = [
     Mutation(
         "rotor-gyroscopic term of (38) with the wrong sign",
         "src/control/attitude.rs",
-        "+ omega.cross(&e3()) * (self.rotor_inertia_kg_m2 * signed_rotor_cmd_rad_s)",
-        "- omega.cross(&e3()) * (self.rotor_inertia_kg_m2 * signed_rotor_cmd_rad_s)",
+        "let gyro = self.rotor_inertia_kg_m2 * signed_rotor_cmd_rad_s;",
+        "let gyro = -self.rotor_inertia_kg_m2 * signed_rotor_cmd_rad_s;",
         (cargo("--lib", "control::"),),
     ),
     Mutation(
