@@ -2,7 +2,7 @@
 CARGO ?= cargo
 
 .PHONY: uq test lint rust-lint python-lint rust-test python-test importer-test rust-fmi-test importer-table \
-	fmus build-tools venv descriptions bench bench-uq instructions mutants clean
+	fmus mission-bin build-tools venv descriptions bench bench-uq instructions mutants clean
 
 VENV := .venv
 PYTHON := $(VENV)/bin/python
@@ -16,7 +16,8 @@ FMU_DIR := target/fmu
 # cargo-zigbuild only: rustc builds for the host target, whose standard library
 # rustup always has, so no `rustup target add` is needed.
 PORTABLE_TARGET := x86_64-unknown-linux-gnu.2.17
-PORTABLE_LIBRARY := target/x86_64-unknown-linux-gnu/release/libhexa_airship.so
+PORTABLE_DIR := target/x86_64-unknown-linux-gnu/release
+PORTABLE_LIBRARY := $(PORTABLE_DIR)/libhexa_airship.so
 BUILD_VENV := target/build-tools-venv
 
 # ecos's libecosc.so needs libtbb.so.12, which the `tbb` wheel puts in the venv's lib/.
@@ -43,10 +44,15 @@ test: lint rust-test python-test importer-test
 
 ## fmus: the three FMUs, FMI 2.0 in target/fmu/ and FMI 3.0 in target/fmu/fmi3/ (the plant
 ## also model exchange), and the SSP of the pair, target/fmu/HexaAirship.ssp (portable binary).
+## One compilation: the packaging tool is built for the portable target too (a glibc
+## 2.17 binary runs here), so the FMUs cost no second build of the dependencies.
 fmus: build-tools
-	$(CARGO) build --locked --release -p hexa_airship -p hexa_airship_packaging
-	PATH="$(abspath $(BUILD_VENV))/bin:$$PATH" $(CARGO) zigbuild --locked --release --lib -p hexa_airship --target $(PORTABLE_TARGET)
-	./target/release/hexa_airship_packaging fmus $(PORTABLE_LIBRARY) $(FMU_DIR)
+	PATH="$(abspath $(BUILD_VENV))/bin:$$PATH" $(CARGO) zigbuild --locked --release -p hexa_airship -p hexa_airship_packaging --target $(PORTABLE_TARGET)
+	$(PORTABLE_DIR)/hexa_airship_packaging fmus $(PORTABLE_LIBRARY) $(FMU_DIR)
+
+## mission-bin: the core library's CLI, built for this host: the run the FMU tests compare with.
+mission-bin:
+	$(CARGO) build --locked --release --bin airship_mission
 
 ## build-tools: cargo-zigbuild and zig (pinned, from PyPI) in target/build-tools-venv.
 build-tools: $(BUILD_VENV)/.installed
@@ -76,23 +82,23 @@ $(VENV)/.installed: $(VENV)/.requirements python/pyproject.toml
 	$(VENV)/bin/pip install --quiet --disable-pip-version-check --no-deps --no-build-isolation --editable python
 	touch $@
 
-python-test: fmus venv
+python-test: fmus venv mission-bin
 	$(PYTHON) -m pytest tests/python -q -p no:cacheprovider --durations=10
 
 ## importer-test: the FMUs (FMI 2.0 and 3.0, co-simulation and model exchange) and the
 ## SSP in FMPy, libcosim, ecos, the fmucontainer and the Rust `fmi` crate, against the
 ## core library's run; both checkers on the new FMUs; the portable binary's glibc needs.
-importer-test: fmus venv rust-fmi-test
+importer-test: fmus venv mission-bin rust-fmi-test
 	$(ECOS_ENV) $(PYTHON) -m pytest tests/importers -q -p no:cacheprovider
 
 ## rust-fmi-test: the Rust `fmi` crate as importer (installs libclang if missing).
-rust-fmi-test: fmus
+rust-fmi-test: fmus mission-bin
 	tools/ensure-libclang.sh
 	$(BINDGEN_ENV) $(CARGO) clippy --locked --profile importer $(RUST_FMI) --all-targets -- -D warnings
 	$(BINDGEN_ENV) $(CARGO) test --locked --profile importer $(RUST_FMI) -- --nocapture
 
 ## importer-table: the cross-importer table (Markdown) of README.md, on stdout.
-importer-table: fmus venv
+importer-table: fmus venv mission-bin
 	tools/ensure-libclang.sh
 	$(BINDGEN_ENV) $(CARGO) build --locked --profile importer $(RUST_FMI)
 	$(ECOS_ENV) $(PYTHON) tests/importers/importer_table.py
