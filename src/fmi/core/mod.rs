@@ -14,6 +14,12 @@ mod status;
 mod table;
 pub mod units;
 
+/// Date stamped into `generationDateAndTime` by every FMI version's writer:
+/// the date of this version of the model descriptions (a constant, so that
+/// the generated files are reproducible and the committed copies can be
+/// compared byte for byte).
+pub const GENERATION_DATE: &str = "2026-12-12T00:00:00Z";
+
 pub use exchange::{EventUpdate, ExchangeInstance, StepEvents};
 pub use instance::{Instance, StateHandle};
 pub use logging::{Category, LogSink, Logger};

@@ -13,6 +13,6 @@ mod model_exchange;
 pub mod state_table;
 pub mod types;
 
-pub use model_description::{Fmi2Description, GENERATION_DATE};
+pub use model_description::Fmi2Description;
 pub use state_table::Call;
 pub use types::Fmi2Status;

@@ -1,16 +1,12 @@
 //! The FMI 2.0 `modelDescription.xml` of a model, written from its variable
 //! table with serde + quick-xml, and its GUID: the hash of the rendered file.
 
+use crate::fmi::core::GENERATION_DATE;
 use crate::fmi::core::hash::{GUID_PLACEHOLDER, stamp_guid};
 use crate::fmi::core::logging::CATEGORIES;
 use crate::fmi::core::{Causality, Kind, Model, VariableTable, units};
 use serde::Serialize;
 use std::collections::BTreeSet;
-
-/// Date stamped into `generationDateAndTime`: the date of this version of the
-/// model descriptions (a constant, so that the generated files are
-/// reproducible and the committed copies can be compared byte for byte).
-pub const GENERATION_DATE: &str = "2026-12-12T00:00:00Z";
 
 /// A model's FMI 2.0 model description and its GUID.
 pub struct Fmi2Description {

@@ -10,10 +10,10 @@
 //! come from a `<Float64Type>` it names as its `declaredType` (the form the
 //! FMI 3.0 Reference FMUs use, and the one the Rust `fmi` crate 0.8.0 reads).
 
+use crate::fmi::core::GENERATION_DATE;
 use crate::fmi::core::hash::{GUID_PLACEHOLDER, stamp_guid};
 use crate::fmi::core::logging::CATEGORIES;
 use crate::fmi::core::{Causality, Kind, Model, VariableTable, units};
-use crate::fmi::fmi2::GENERATION_DATE;
 use serde::Serialize;
 use std::collections::BTreeSet;
 
