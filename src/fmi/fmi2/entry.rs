@@ -14,11 +14,12 @@ use super::logger;
 use super::model_description::Fmi2Description;
 use super::state_table::{Call, Interface};
 use super::types::*;
-use crate::fmi::c_abi::{OwnedStates, guarded, install_panic_hook, panic_message, slice, slice_mut, strings};
+use crate::fmi::c_abi::{
+    OwnedStates, StateCalls, guarded, install_panic_hook, panic_message, slice, slice_mut, strings,
+};
 use crate::fmi::core::logging::CATEGORIES;
-use crate::fmi::core::{Category, CoSimulation, Instance, Logger, ModelState, Session, StateHandle, Status};
+use crate::fmi::core::{Category, CoSimulation, Instance, Logger, ModelState, Session, Status};
 use crate::fmi::models::registry::{Visitor, for_each_model};
-use std::any::Any;
 use std::ffi::{CStr, CString, c_char, c_int};
 use std::panic::catch_unwind;
 use std::sync::Arc;
@@ -49,26 +50,13 @@ impl Fmi2Instance {
         Ok(())
     }
 
-    /// The saved state behind `handle`, if this instance made it. The
-    /// pointer stays valid until the state is freed (it is owned by `states`).
-    fn state(&mut self, call: Call, handle: Fmi2FmuState) -> Result<*const (dyn Any + Send), Status> {
-        if handle.is_null() {
-            return Err(null(self, call, "FMUstate"));
-        }
-        self.states
-            .get(handle)
-            .map_err(|why| self.inner.fail(&format!("{}: FMUstate {why}", call.name())))
-    }
-
-    /// Stores `state` behind `*out` (see [`OwnedStates::store`]).
-    ///
-    /// # Safety
-    /// `out` is non-null, readable and writable.
-    unsafe fn store_state(&mut self, call: Call, out: *mut Fmi2FmuState, state: StateHandle) -> Status {
-        // SAFETY: by the caller's contract.
-        match unsafe { self.states.store(out, state) } {
-            Ok(()) => Status::Ok,
-            Err(why) => self.inner.fail(&format!("{}: {why}", call.name())),
+    /// The FMU-state functions over this instance's states.
+    fn state_calls(&mut self, call: Call) -> StateCalls<'_> {
+        StateCalls {
+            states: &mut self.states,
+            inner: self.inner.as_mut(),
+            call: call.name(),
+            argument: "FMUstate",
         }
     }
 }
@@ -742,12 +730,8 @@ pub unsafe extern "C" fn fmi2GetFMUstate(c: Fmi2Component, state: *mut Fmi2FmuSt
         call,
         || call.name().to_owned(),
         |inst| {
-            if state.is_null() {
-                return null(inst, call, "FMUstate");
-            }
-            let snapshot = inst.inner.get_state();
-            // SAFETY: `state` is non-null and writable by the contract.
-            unsafe { inst.store_state(call, state, snapshot) }
+            // SAFETY: `state` is null or writable by the contract.
+            unsafe { inst.state_calls(call).get(state) }
         },
     )
 }
@@ -765,21 +749,7 @@ pub unsafe extern "C" fn fmi2SetFMUstate(c: Fmi2Component, state: Fmi2FmuState) 
         c,
         call,
         || call.name().to_owned(),
-        |inst| {
-            let snapshot: *const (dyn Any + Send) = match inst.state(call, state) {
-                Ok(snapshot) => snapshot,
-                Err(status) => return status,
-            };
-            // SAFETY: the snapshot is owned by `inst.states`, apart from the
-            // session it is copied into, and lives across the call.
-            if inst.inner.set_state(unsafe { &*snapshot }) {
-                Status::Ok
-            } else {
-                let id = inst.inner.identifier();
-                inst.inner
-                    .fail(&format!("{}: the state is not one of {id}", call.name()))
-            }
-        },
+        |inst| inst.state_calls(call).set(state),
     )
 }
 
@@ -798,10 +768,7 @@ pub unsafe extern "C" fn fmi2FreeFMUstate(c: Fmi2Component, state: *mut Fmi2FmuS
         || call.name().to_owned(),
         |inst| {
             // SAFETY: `state` is null or writable by the contract.
-            match unsafe { inst.states.free(state) } {
-                Ok(()) => Status::Ok,
-                Err(why) => inst.inner.fail(&format!("{}: *FMUstate {why}", call.name())),
-            }
+            unsafe { inst.state_calls(call).free(state) }
         },
     )
 }
@@ -824,22 +791,8 @@ pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
         call,
         || call.name().to_owned(),
         |inst| {
-            if size.is_null() {
-                return null(inst, call, "size");
-            }
-            let serialized = match inst.state(call, state) {
-                // SAFETY: owned by `inst.states`, alive across the call.
-                Ok(snapshot) => inst.inner.serialize_state(unsafe { &*snapshot }),
-                Err(status) => return status,
-            };
-            match serialized {
-                Ok(bytes) => {
-                    // SAFETY: checked non-null; writable by the contract.
-                    unsafe { *size = bytes.len() };
-                    Status::Ok
-                }
-                Err(message) => inst.inner.fail(&format!("{}: {message}", call.name())),
-            }
+            // SAFETY: `size` is null or writable by the contract.
+            unsafe { inst.state_calls(call).serialized_size(state, size) }
         },
     )
 }
@@ -863,27 +816,8 @@ pub unsafe extern "C" fn fmi2SerializeFMUstate(
         call,
         || call.name().to_owned(),
         |inst| {
-            if bytes.is_null() {
-                return null(inst, call, "serializedState");
-            }
-            let serialized = match inst.state(call, state) {
-                // SAFETY: owned by `inst.states`, alive across the call.
-                Ok(snapshot) => inst.inner.serialize_state(unsafe { &*snapshot }),
-                Err(status) => return status,
-            };
-            match serialized {
-                Ok(data) if data.len() == size => {
-                    // SAFETY: the host provides `size` writable bytes.
-                    unsafe { std::ptr::copy_nonoverlapping(data.as_ptr(), bytes as *mut u8, size) };
-                    Status::Ok
-                }
-                Ok(data) => inst.inner.fail(&format!(
-                    "{}: size {size} does not match fmi2SerializedFMUstateSize ({})",
-                    call.name(),
-                    data.len()
-                )),
-                Err(message) => inst.inner.fail(&format!("{}: {message}", call.name())),
-            }
+            // SAFETY: `bytes` is null or holds `size` writable bytes by the contract.
+            unsafe { inst.state_calls(call).serialize(state, bytes as *mut u8, size) }
         },
     )
 }
@@ -909,15 +843,8 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
         call,
         || call.name().to_owned(),
         |inst| {
-            // SAFETY: the host provides `size` readable bytes.
-            let (Some(data), false) = (unsafe { slice(bytes as *const u8, size) }, state.is_null()) else {
-                return null(inst, call, "serializedState or FMUstate");
-            };
-            match inst.inner.deserialize_state(data) {
-                // SAFETY: `state` is non-null and writable by the contract.
-                Ok(snapshot) => unsafe { inst.store_state(call, state, snapshot) },
-                Err(message) => inst.inner.fail(&format!("{}: {message}", call.name())),
-            }
+            // SAFETY: the arrays and `state` as the contract says.
+            unsafe { inst.state_calls(call).deserialize(bytes as *const u8, size, state) }
         },
     )
 }

@@ -21,10 +21,11 @@ use super::logger;
 use super::model_description::{Fmi3Description, time_value_reference};
 use super::state_table::{Call, Interface};
 use super::types::*;
-use crate::fmi::c_abi::{OwnedStates, guarded, install_panic_hook, panic_message, slice, slice_mut, strings};
-use crate::fmi::core::{Category, CoSimulation, Instance, Logger, ModelState, Session, StateHandle, Status};
+use crate::fmi::c_abi::{
+    OwnedStates, StateCalls, guarded, install_panic_hook, panic_message, slice, slice_mut, strings,
+};
+use crate::fmi::core::{Category, CoSimulation, Instance, Logger, ModelState, Session, Status};
 use crate::fmi::models::registry::{Visitor, for_each_model};
-use std::any::Any;
 use std::ffi::{CStr, CString, c_char};
 use std::panic::{AssertUnwindSafe, catch_unwind};
 use std::sync::Arc;
@@ -104,26 +105,13 @@ pub(super) fn serve(
 }
 
 impl Fmi3Instance {
-    /// The saved state behind `handle`, if this instance made it. The
-    /// pointer stays valid until the state is freed (it is owned by `states`).
-    fn state(&mut self, call: Call, handle: Fmi3FmuState) -> Result<*const (dyn Any + Send), Status> {
-        if handle.is_null() {
-            return Err(null(self, call, "FMUState"));
-        }
-        self.states
-            .get(handle)
-            .map_err(|why| self.inner.fail(&format!("{}: FMUState {why}", call.name())))
-    }
-
-    /// Stores `state` behind `*out` (see [`OwnedStates::store`]).
-    ///
-    /// # Safety
-    /// `out` is non-null, readable and writable.
-    unsafe fn store_state(&mut self, call: Call, out: *mut Fmi3FmuState, state: StateHandle) -> Status {
-        // SAFETY: by the caller's contract.
-        match unsafe { self.states.store(out, state) } {
-            Ok(()) => Status::Ok,
-            Err(why) => self.inner.fail(&format!("{}: {why}", call.name())),
+    /// The FMU-state functions over this instance's states.
+    fn state_calls(&mut self, call: Call) -> StateCalls<'_> {
+        StateCalls {
+            states: &mut self.states,
+            inner: self.inner.as_mut(),
+            call: call.name(),
+            argument: "FMUState",
         }
     }
 }
@@ -1036,12 +1024,8 @@ pub unsafe extern "C" fn fmi3GetFMUState(instance: Fmi3InstanceHandle, fmu_state
         call,
         || call.name().to_owned(),
         |inst| {
-            if fmu_state.is_null() {
-                return null(inst, call, "FMUState");
-            }
-            let snapshot = inst.inner.get_state();
-            // SAFETY: `fmu_state` is non-null and writable by the contract.
-            unsafe { inst.store_state(call, fmu_state, snapshot) }
+            // SAFETY: `fmu_state` is null or writable by the contract.
+            unsafe { inst.state_calls(call).get(fmu_state) }
         },
     )
 }
@@ -1057,20 +1041,7 @@ pub unsafe extern "C" fn fmi3SetFMUState(instance: Fmi3InstanceHandle, fmu_state
         instance,
         call,
         || call.name().to_owned(),
-        |inst| {
-            let snapshot: *const (dyn Any + Send) = match inst.state(call, fmu_state) {
-                Ok(snapshot) => snapshot,
-                Err(status) => return status,
-            };
-            // SAFETY: owned by `inst.states`, alive across the call.
-            if inst.inner.set_state(unsafe { &*snapshot }) {
-                Status::Ok
-            } else {
-                let id = inst.inner.identifier();
-                inst.inner
-                    .fail(&format!("{}: the state is not one of {id}", call.name()))
-            }
-        },
+        |inst| inst.state_calls(call).set(fmu_state),
     )
 }
 
@@ -1087,10 +1058,7 @@ pub unsafe extern "C" fn fmi3FreeFMUState(instance: Fmi3InstanceHandle, fmu_stat
         || call.name().to_owned(),
         |inst| {
             // SAFETY: `fmu_state` is null or writable by the contract.
-            match unsafe { inst.states.free(fmu_state) } {
-                Ok(()) => Status::Ok,
-                Err(why) => inst.inner.fail(&format!("{}: *FMUState {why}", call.name())),
-            }
+            unsafe { inst.state_calls(call).free(fmu_state) }
         },
     )
 }
@@ -1111,22 +1079,8 @@ pub unsafe extern "C" fn fmi3SerializedFMUStateSize(
         call,
         || call.name().to_owned(),
         |inst| {
-            if size.is_null() {
-                return null(inst, call, "size");
-            }
-            let serialized = match inst.state(call, fmu_state) {
-                // SAFETY: owned by `inst.states`, alive across the call.
-                Ok(snapshot) => inst.inner.serialize_state(unsafe { &*snapshot }),
-                Err(status) => return status,
-            };
-            match serialized {
-                Ok(bytes) => {
-                    // SAFETY: checked non-null; writable by the contract.
-                    unsafe { *size = bytes.len() };
-                    Status::Ok
-                }
-                Err(message) => inst.inner.fail(&format!("{}: {message}", call.name())),
-            }
+            // SAFETY: `size` is null or writable by the contract.
+            unsafe { inst.state_calls(call).serialized_size(fmu_state, size) }
         },
     )
 }
@@ -1148,27 +1102,8 @@ pub unsafe extern "C" fn fmi3SerializeFMUState(
         call,
         || call.name().to_owned(),
         |inst| {
-            if serialized_state.is_null() {
-                return null(inst, call, "serializedState");
-            }
-            let serialized = match inst.state(call, fmu_state) {
-                // SAFETY: owned by `inst.states`, alive across the call.
-                Ok(snapshot) => inst.inner.serialize_state(unsafe { &*snapshot }),
-                Err(status) => return status,
-            };
-            match serialized {
-                Ok(data) if data.len() == size => {
-                    // SAFETY: the host provides `size` writable bytes.
-                    unsafe { std::ptr::copy_nonoverlapping(data.as_ptr(), serialized_state, size) };
-                    Status::Ok
-                }
-                Ok(data) => inst.inner.fail(&format!(
-                    "{}: size {size} does not match fmi3SerializedFMUStateSize ({})",
-                    call.name(),
-                    data.len()
-                )),
-                Err(message) => inst.inner.fail(&format!("{}: {message}", call.name())),
-            }
+            // SAFETY: `serialized_state` is null or holds `size` writable bytes by the contract.
+            unsafe { inst.state_calls(call).serialize(fmu_state, serialized_state, size) }
         },
     )
 }
@@ -1191,15 +1126,8 @@ pub unsafe extern "C" fn fmi3DeserializeFMUState(
         call,
         || call.name().to_owned(),
         |inst| {
-            // SAFETY: the host provides `size` readable bytes.
-            let (Some(data), false) = (unsafe { slice(serialized_state, size) }, fmu_state.is_null()) else {
-                return null(inst, call, "serializedState or FMUState");
-            };
-            match inst.inner.deserialize_state(data) {
-                // SAFETY: `fmu_state` is non-null and writable by the contract.
-                Ok(snapshot) => unsafe { inst.store_state(call, fmu_state, snapshot) },
-                Err(message) => inst.inner.fail(&format!("{}: {message}", call.name())),
-            }
+            // SAFETY: the arrays and `fmu_state` as the contract says.
+            unsafe { inst.state_calls(call).deserialize(serialized_state, size, fmu_state) }
         },
     )
 }
