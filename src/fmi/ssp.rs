@@ -8,6 +8,7 @@
 //! Layout of the archive: `SystemStructure.ssd`, `resources/<model>.fmu`,
 //! `resources/ambient.ssv`.
 
+use super::core::unit_xml::BaseUnit;
 use super::core::{Causality, Kind, Model, VariableTable, units};
 use super::models::connections::{self, Connection};
 use super::{ControllerFmu, PlantFmu};
@@ -176,20 +177,6 @@ struct Unit {
 }
 
 #[derive(Serialize)]
-struct BaseUnit {
-    #[serde(rename = "@kg", skip_serializing_if = "Option::is_none")]
-    kg: Option<i32>,
-    #[serde(rename = "@m", skip_serializing_if = "Option::is_none")]
-    m: Option<i32>,
-    #[serde(rename = "@s", skip_serializing_if = "Option::is_none")]
-    s: Option<i32>,
-    #[serde(rename = "@K", skip_serializing_if = "Option::is_none")]
-    k: Option<i32>,
-    #[serde(rename = "@rad", skip_serializing_if = "Option::is_none")]
-    rad: Option<i32>,
-}
-
-#[derive(Serialize)]
 struct DefaultExperiment {
     #[serde(rename = "@startTime")]
     start_time: f64,
@@ -291,20 +278,13 @@ fn connector_kind(causality: Causality) -> Result<&'static str, String> {
 }
 
 fn units_xml(used: &BTreeSet<&str>) -> Units {
-    let nonzero = |x: i32| (x != 0).then_some(x);
     Units {
         units: units::UNITS
             .iter()
             .filter(|u| used.contains(u.name))
             .map(|u| Unit {
                 name: u.name,
-                base_unit: BaseUnit {
-                    kg: nonzero(u.base[0]),
-                    m: nonzero(u.base[1]),
-                    s: nonzero(u.base[2]),
-                    k: nonzero(u.base[3]),
-                    rad: nonzero(u.base[4]),
-                },
+                base_unit: BaseUnit::of(u),
             })
             .collect(),
     }

@@ -12,6 +12,7 @@ mod model;
 mod session;
 mod status;
 mod table;
+pub mod unit_xml;
 pub mod units;
 
 /// Date stamped into `generationDateAndTime` by every FMI version's writer:

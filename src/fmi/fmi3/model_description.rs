@@ -13,7 +13,8 @@
 use crate::fmi::core::GENERATION_DATE;
 use crate::fmi::core::hash::{GUID_PLACEHOLDER, stamp_guid};
 use crate::fmi::core::logging::CATEGORIES;
-use crate::fmi::core::{Causality, Kind, Model, VariableTable, units};
+use crate::fmi::core::unit_xml::{UnitDefinitions, unit_definitions};
+use crate::fmi::core::{Causality, Kind, Model, VariableTable};
 use serde::Serialize;
 use std::collections::BTreeSet;
 
@@ -145,46 +146,6 @@ struct CoSimulation {
     has_event_mode: bool,
     #[serde(rename = "@providesEvaluateDiscreteStates")]
     provides_evaluate_discrete_states: bool,
-}
-
-#[derive(Serialize)]
-struct UnitDefinitions {
-    #[serde(rename = "Unit")]
-    units: Vec<UnitXml>,
-}
-
-#[derive(Serialize)]
-struct UnitXml {
-    #[serde(rename = "@name")]
-    name: &'static str,
-    #[serde(rename = "BaseUnit")]
-    base_unit: BaseUnit,
-    #[serde(rename = "DisplayUnit")]
-    display_units: Vec<DisplayUnitXml>,
-}
-
-#[derive(Serialize)]
-struct BaseUnit {
-    #[serde(rename = "@kg", skip_serializing_if = "Option::is_none")]
-    kg: Option<i32>,
-    #[serde(rename = "@m", skip_serializing_if = "Option::is_none")]
-    m: Option<i32>,
-    #[serde(rename = "@s", skip_serializing_if = "Option::is_none")]
-    s: Option<i32>,
-    #[serde(rename = "@K", skip_serializing_if = "Option::is_none")]
-    k: Option<i32>,
-    #[serde(rename = "@rad", skip_serializing_if = "Option::is_none")]
-    rad: Option<i32>,
-}
-
-#[derive(Serialize)]
-struct DisplayUnitXml {
-    #[serde(rename = "@name")]
-    name: &'static str,
-    #[serde(rename = "@factor")]
-    factor: f64,
-    #[serde(rename = "@offset")]
-    offset: f64,
 }
 
 #[derive(Serialize)]
@@ -335,53 +296,6 @@ struct Unknown {
     dependencies: Option<String>,
 }
 
-fn nonzero(x: i32) -> Option<i32> {
-    (x != 0).then_some(x)
-}
-
-/// The unit definitions the table (and `time`, in s) uses, in [`units::UNITS`] order.
-fn unit_definitions<M>(table: &VariableTable<M>) -> Result<Vec<UnitXml>, String> {
-    let mut used = BTreeSet::from(["s"]);
-    for v in table.variables() {
-        if let Kind::Real { attrs, .. } = &v.kind {
-            let def =
-                units::find(attrs.unit).ok_or_else(|| format!("{}: unit {} is not defined", v.name, attrs.unit))?;
-            if let Some(d) = attrs.display_unit
-                && !def.display.iter().any(|x| x.name == d)
-            {
-                return Err(format!(
-                    "{}: display unit {d} is not defined for {}",
-                    v.name, attrs.unit
-                ));
-            }
-            used.insert(attrs.unit);
-        }
-    }
-    Ok(units::UNITS
-        .iter()
-        .filter(|u| used.contains(u.name))
-        .map(|u| UnitXml {
-            name: u.name,
-            base_unit: BaseUnit {
-                kg: nonzero(u.base[0]),
-                m: nonzero(u.base[1]),
-                s: nonzero(u.base[2]),
-                k: nonzero(u.base[3]),
-                rad: nonzero(u.base[4]),
-            },
-            display_units: u
-                .display
-                .iter()
-                .map(|d| DisplayUnitXml {
-                    name: d.name,
-                    factor: d.factor,
-                    offset: d.offset,
-                })
-                .collect(),
-        })
-        .collect())
-}
-
 /// A `dependencies` list of value references (FMI 3.0 names knowns by value
 /// reference), sorted; `time` appended where the scalar depends on it.
 fn dependencies<M>(table: &VariableTable<M>, refs: &[u32], on_time: bool) -> Result<String, String> {
@@ -513,9 +427,7 @@ fn render<M: Model>(table: &VariableTable<M>) -> Result<String, String> {
             has_event_mode: false,
             provides_evaluate_discrete_states: false,
         },
-        unit_definitions: UnitDefinitions {
-            units: unit_definitions(table)?,
-        },
+        unit_definitions: unit_definitions(table, &["s"])?,
         type_definitions: type_definitions(table),
         log_categories: LogCategories {
             categories: CATEGORIES
