@@ -1,8 +1,16 @@
 //! Named benchmark scenes: (a) one plant-derivative evaluation, (b) one 1 ms
 //! closed-loop step (controller sample + RK4 step), (c) the whole 150 s
-//! nominal mission at h = 1 ms. Run with `cargo bench --bench airship`.
+//! nominal mission at h = 1 ms, (d) the same mission flown through the FMU's
+//! FMI 2.0 C entry points in-process (instantiate, 150 000 steps of 1 ms each
+//! with `fmi2SetReal` of the 6 inputs, `fmi2DoStep` and `fmi2GetReal` of the
+//! 45 outputs, free), for `HexaAirship` and for the `HexaPassThrough`
+//! baseline (the FMI layer alone). Run with `make bench`.
 
+mod common;
+
+use common::fmu_driver::FmuRun;
 use criterion::{Criterion, black_box, criterion_group, criterion_main};
+use hexa_airship::fmi::{ClosedLoopFmu, PassThroughFmu};
 use hexa_airship::params::{Ambient, VehicleParams};
 use hexa_airship::physics::{Plant, PlantInput, PlantState};
 use hexa_airship::sim::{ClosedLoop, ClosedLoopConfig};
@@ -44,5 +52,27 @@ fn nominal_mission(c: &mut Criterion) {
     group.finish();
 }
 
-criterion_group!(benches, plant_derivative, closed_loop_step, nominal_mission);
+/// Inputs set per step: HexaAirship's six disturbance inputs (the
+/// pass-through sets as many).
+const INPUTS_SET: usize = 6;
+
+fn fmu_through_c_abi(c: &mut Criterion) {
+    let mut group = c.benchmark_group("d_fmu_c_abi_150000_steps_1ms");
+    group.sample_size(10);
+    group.bench_function("HexaAirship", |b| {
+        b.iter(|| FmuRun::start::<ClosedLoopFmu>(INPUTS_SET).fly(black_box(150_000), 1e-3))
+    });
+    group.bench_function("HexaPassThrough", |b| {
+        b.iter(|| FmuRun::start::<PassThroughFmu>(INPUTS_SET).fly(black_box(150_000), 1e-3))
+    });
+    group.finish();
+}
+
+criterion_group!(
+    benches,
+    plant_derivative,
+    closed_loop_step,
+    nominal_mission,
+    fmu_through_c_abi
+);
 criterion_main!(benches);

@@ -9,10 +9,14 @@
 //! each with a copy of LIBRARY named `<modelIdentifier>.so`,
 //! `modelDescription.xml`, `documentation/index.html` and
 //! `documentation/model.md`, and `OUTDIR/HexaAirship.ssp` (the SSD, the two
-//! FMI 2.0 FMUs of the pair and the parameter set).
+//! FMI 2.0 FMUs of the pair and the parameter set);
+//! `hexa_airship_packaging bench-fmus LIBRARY OUTDIR` builds the bench
+//! models' FMUs the same way (the pass-through baseline of the benchmarks,
+//! `OUTDIR/HexaPassThrough.fmu` and `OUTDIR/fmi3/HexaPassThrough.fmu`), kept
+//! apart from the product's (`make bench-fmus` writes them to `target/fmu/bench/`).
 
 use hexa_airship::fmi::models::connections;
-use hexa_airship::fmi::{ModelDocument, model_documents, ssp};
+use hexa_airship::fmi::{ModelDocument, bench_model_documents, model_documents, ssp};
 use std::io::Write;
 use std::path::Path;
 use std::process::ExitCode;
@@ -180,9 +184,10 @@ fn ssp_archive(out: &Path) -> Result<(), String> {
     archive(&out.join(format!("{}.ssp", ssp::SYSTEM_NAME)), &borrowed)
 }
 
-fn build_fmus(library: &Path, out: &Path) -> Result<(), String> {
+/// The FMI 2.0 and 3.0 `.fmu` of each of `documents` in `out` and `out/fmi3`.
+fn model_fmus(documents: Vec<ModelDocument>, library: &Path, out: &Path) -> Result<(), String> {
     let binary = std::fs::read(library).map_err(|e| format!("{}: {e} (build the cdylib first)", library.display()))?;
-    for doc in model_documents()? {
+    for doc in documents {
         let id = doc.identifier;
         fmu(&doc, Version::Fmi2, &binary, &out.join(format!("{id}.fmu")))?;
         fmu(
@@ -192,6 +197,11 @@ fn build_fmus(library: &Path, out: &Path) -> Result<(), String> {
             &out.join("fmi3").join(format!("{id}.fmu")),
         )?;
     }
+    Ok(())
+}
+
+fn build_fmus(library: &Path, out: &Path) -> Result<(), String> {
+    model_fmus(model_documents()?, library, out)?;
     write_connections(out)?;
     ssp_archive(out)
 }
@@ -201,7 +211,13 @@ fn main() -> ExitCode {
     let result = match args.iter().map(String::as_str).collect::<Vec<_>>().as_slice() {
         ["write-descriptions", dir] => write_descriptions(Path::new(dir)),
         ["fmus", library, out] => build_fmus(Path::new(library), Path::new(out)),
-        _ => Err("usage: hexa_airship_packaging write-descriptions DIR | fmus LIBRARY OUTDIR".into()),
+        ["bench-fmus", library, out] => {
+            bench_model_documents().and_then(|documents| model_fmus(documents, Path::new(library), Path::new(out)))
+        }
+        _ => Err(
+            "usage: hexa_airship_packaging write-descriptions DIR | fmus LIBRARY OUTDIR | bench-fmus LIBRARY OUTDIR"
+                .into(),
+        ),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -1,10 +1,10 @@
-//! What packaging writes for each model: its model descriptions (FMI 2.0
+//! What packaging writes for each model (product or bench): its model descriptions (FMI 2.0
 //! and 3.0) and the rows of its variables table for `documentation/index.html`.
 
 use super::core::{CoSimulation, Kind};
 use super::fmi2::Fmi2Description;
 use super::fmi3::Fmi3Description;
-use super::models::registry::{Visitor, for_each_model};
+use super::models::registry::{Visitor, for_each_bench_model, for_each_model};
 
 /// One model's files.
 pub struct ModelDocument {
@@ -80,5 +80,13 @@ impl Visitor for Documents {
 pub fn model_documents() -> Result<Vec<ModelDocument>, String> {
     let mut documents = Documents(Ok(Vec::new()));
     for_each_model(&mut documents);
+    documents.0
+}
+
+/// The [`ModelDocument`] of each bench model (the pass-through baseline),
+/// packaged only for benchmarks (`make bench-fmus`).
+pub fn bench_model_documents() -> Result<Vec<ModelDocument>, String> {
+    let mut documents = Documents(Ok(Vec::new()));
+    for_each_bench_model(&mut documents);
     documents.0
 }

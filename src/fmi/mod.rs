@@ -28,5 +28,5 @@ pub mod fmi3;
 pub mod models;
 pub mod ssp;
 
-pub use documents::{ModelDocument, model_documents};
-pub use models::{ClosedLoopFmu, ControllerFmu, PlantFmu};
+pub use documents::{ModelDocument, bench_model_documents, model_documents};
+pub use models::{ClosedLoopFmu, ControllerFmu, PassThroughFmu, PlantFmu};

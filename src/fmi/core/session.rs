@@ -71,6 +71,19 @@ pub struct Snapshot<M> {
     stepped: bool,
 }
 
+/// Why a Real value given to `set_real` is refused, in the order checked.
+#[derive(Debug, Clone, Copy)]
+enum RealRefusal {
+    /// Unknown value reference, or not a Real (told apart by the message).
+    NotReal,
+    /// Not settable in the current state.
+    NotSettable,
+    /// NaN or infinite.
+    NotFinite,
+    /// Outside the declared range.
+    OutOfRange,
+}
+
 /// A running instance of model `M`.
 pub struct Session<M: Model> {
     table: Arc<VariableTable<M>>,
@@ -301,13 +314,16 @@ impl<M: Model> Session<M> {
     }
 
     /// Reads Reals. Values of an instance in the error state are for
-    /// inspection only.
+    /// inspection only. Per value: one table lookup and the accessor's copy
+    /// (the table and the model are borrowed apart, so no reference count is
+    /// touched and nothing is formatted unless a value is refused).
     pub fn get_real(&mut self, function: &str, vrs: &[u32], values: &mut [f64]) -> Status {
         let status = match self.refresh(function) {
             Ok(s) => s,
             Err(s) => return s,
         };
-        let table = Arc::clone(&self.table);
+        let (table, model) = (&*self.table, &self.model);
+        let mut refused = None;
         for (&vr, out) in vrs.iter().zip(values.iter_mut()) {
             match table.scalar(vr) {
                 Some((
@@ -316,15 +332,22 @@ impl<M: Model> Session<M> {
                         kind: Kind::Real { get, .. },
                         ..
                     },
-                )) => *out = get(&self.model, scalar.element),
-                Some(_) => return self.wrong_type(function, vr, "Real"),
-                None => return self.unknown(function, vr),
+                )) => *out = get(model, scalar.element),
+                found => {
+                    refused = Some((vr, found.is_some()));
+                    break;
+                }
             }
+        }
+        match refused {
+            Some((vr, true)) => return self.wrong_type(function, vr, "Real"),
+            Some((vr, false)) => return self.unknown(function, vr),
+            None => {}
         }
         // The last line of defence: never a NaN or an infinity behind a
         // success (the models keep their state finite; this would be a bug).
         if let Some(i) = values.iter().position(|x| !x.is_finite()) {
-            let name = table.scalar_name(vrs[i]).unwrap_or_default();
+            let name = self.table.scalar_name(vrs[i]).unwrap_or_default();
             return self.fail(&format!(
                 "{function}: {name} = {} is not finite (please report this as a bug)",
                 values[i]
@@ -333,57 +356,88 @@ impl<M: Model> Session<M> {
         status
     }
 
+    /// Fails with why `variable` cannot be set in the current state.
+    fn not_settable(&mut self, function: &str, vr: u32) -> Status {
+        let table = Arc::clone(&self.table);
+        let Some((scalar, variable)) = table.scalar(vr) else {
+            return self.unknown(function, vr);
+        };
+        let state = self.state;
+        self.fail(&format!(
+            "{function}: {} is a {} {} and cannot be set in {}",
+            variable.element_name(scalar.element),
+            variable.variability.as_str(),
+            variable.causality.as_str(),
+            state.name()
+        ))
+    }
+
     /// Checks that `vr` exists, is of the expected kind and may be set now.
     fn check_settable(&mut self, function: &str, vr: u32, expected: &str) -> Result<bool, Status> {
         let table = Arc::clone(&self.table);
-        let Some((scalar, variable)) = table.scalar(vr) else {
+        let Some((_, variable)) = table.scalar(vr) else {
             return Err(self.unknown(function, vr));
         };
         if variable.kind.type_name() != expected {
             return Err(self.wrong_type(function, vr, expected));
         }
         if !self.settable(variable) {
-            let state = self.state;
-            return Err(self.fail(&format!(
-                "{function}: {} is a {} {} and cannot be set in {}",
-                variable.element_name(scalar.element),
-                variable.variability.as_str(),
-                variable.causality.as_str(),
-                state.name()
-            )));
+            return Err(self.not_settable(function, vr));
         }
         Ok(variable.causality == Causality::Parameter)
+    }
+
+    /// Why a Real value is refused (the message is formatted only then).
+    fn refuse_real(&mut self, function: &str, vr: u32, x: f64, why: RealRefusal) -> Status {
+        let table = Arc::clone(&self.table);
+        let Some((scalar, variable)) = table.scalar(vr) else {
+            return self.unknown(function, vr);
+        };
+        let name = variable.element_name(scalar.element);
+        match (why, &variable.kind) {
+            (RealRefusal::NotReal, _) => self.wrong_type(function, vr, "Real"),
+            (RealRefusal::NotSettable, _) => self.not_settable(function, vr),
+            (RealRefusal::NotFinite, _) => self.fail(&format!("{function}: {name} = {x} rejected: must be finite")),
+            (RealRefusal::OutOfRange, Kind::Real { attrs, .. }) => self.fail(&format!(
+                "{function}: {name} = {x} rejected: outside its declared range [{}, {}] {}",
+                attrs.min.unwrap_or(f64::NEG_INFINITY),
+                attrs.max.unwrap_or(f64::INFINITY),
+                attrs.unit
+            )),
+            (RealRefusal::OutOfRange, _) => self.wrong_type(function, vr, "Real"),
+        }
     }
 
     /// Writes Reals: every value is checked first (so that a rejected one
     /// leaves nothing written), then all are written. A batch with tunable
     /// parameters set between steps is applied and checked as a whole.
+    /// Per value on the OK path: one table lookup for the checks and one for
+    /// the accessor's copy; no allocation, no formatting.
     pub fn set_real(&mut self, function: &str, vrs: &[u32], values: &[f64]) -> Status {
-        let table = Arc::clone(&self.table);
         let mut parameters = false;
+        let mut refused = None;
+        let table = &*self.table;
         for (&vr, &x) in vrs.iter().zip(values) {
-            match self.check_settable(function, vr, "Real") {
-                Ok(p) => parameters |= p,
-                Err(status) => return status,
-            }
-            if let Some((scalar, variable)) = table.scalar(vr)
-                && let Kind::Real { attrs, .. } = &variable.kind
-            {
-                let name = variable.element_name(scalar.element);
-                if !x.is_finite() {
-                    return self.fail(&format!("{function}: {name} = {x} rejected: must be finite"));
-                }
-                if !attrs.contains(x) {
-                    return self.fail(&format!(
-                        "{function}: {name} = {x} rejected: outside its declared range [{}, {}] {}",
-                        attrs.min.unwrap_or(f64::NEG_INFINITY),
-                        attrs.max.unwrap_or(f64::INFINITY),
-                        attrs.unit
-                    ));
-                }
-            }
+            let why = match table.scalar(vr) {
+                None => RealRefusal::NotReal,
+                Some((_, variable)) => match &variable.kind {
+                    Kind::Real { .. } if !self.settable(variable) => RealRefusal::NotSettable,
+                    Kind::Real { .. } if !x.is_finite() => RealRefusal::NotFinite,
+                    Kind::Real { attrs, .. } if !attrs.contains(x) => RealRefusal::OutOfRange,
+                    Kind::Real { .. } => {
+                        parameters |= variable.causality == Causality::Parameter;
+                        continue;
+                    }
+                    _ => RealRefusal::NotReal,
+                },
+            };
+            refused = Some((vr, x, why));
+            break;
         }
-        self.write_batch(function, parameters, |model| {
+        if let Some((vr, x, why)) = refused {
+            return self.refuse_real(function, vr, x, why);
+        }
+        let write = |table: &VariableTable<M>, model: &mut M| {
             for (&vr, &x) in vrs.iter().zip(values) {
                 if let Some((
                     scalar,
@@ -396,6 +450,15 @@ impl<M: Model> Session<M> {
                     set(model, scalar.element, x);
                 }
             }
+        };
+        if !parameters {
+            // Inputs only: nothing to mark or to undo.
+            write(&self.table, &mut self.model);
+            return Status::Ok;
+        }
+        let table = Arc::clone(&self.table);
+        self.write_batch(function, parameters, |model| {
+            write(&table, model);
             Ok(())
         })
     }

@@ -17,7 +17,7 @@ use super::types::*;
 use crate::fmi::c_abi::{OwnedStates, guarded, install_panic_hook, panic_message, slice, slice_mut, strings};
 use crate::fmi::core::logging::CATEGORIES;
 use crate::fmi::core::{Category, CoSimulation, Instance, Logger, ModelState, Session, StateHandle, Status};
-use crate::fmi::models::registry::{Visitor, for_each_model};
+use crate::fmi::models::registry::{Visitor, for_each_instantiable_model};
 use std::any::Any;
 use std::ffi::{CStr, CString, c_char, c_int};
 use std::panic::catch_unwind;
@@ -263,7 +263,7 @@ pub unsafe extern "C" fn fmi2Instantiate(
             instance: None,
             problems: Vec::new(),
         };
-        for_each_model(&mut finder);
+        for_each_instantiable_model(&mut finder);
         match (finder.instance, finder.logger) {
             (Some(inner), _) => Box::into_raw(Box::new(Fmi2Instance {
                 inner,

@@ -23,7 +23,7 @@ use super::state_table::{Call, Interface};
 use super::types::*;
 use crate::fmi::c_abi::{OwnedStates, guarded, install_panic_hook, panic_message, slice, slice_mut, strings};
 use crate::fmi::core::{Category, CoSimulation, Instance, Logger, ModelState, Session, StateHandle, Status};
-use crate::fmi::models::registry::{Visitor, for_each_model};
+use crate::fmi::models::registry::{Visitor, for_each_instantiable_model};
 use std::any::Any;
 use std::ffi::{CStr, CString, c_char};
 use std::panic::{AssertUnwindSafe, catch_unwind};
@@ -263,7 +263,7 @@ unsafe fn instantiate(request: InstanceRequest, refusal: Option<String>) -> Fmi3
             found: None,
             problems: Vec::new(),
         };
-        for_each_model(&mut finder);
+        for_each_instantiable_model(&mut finder);
         match (finder.found, finder.logger) {
             (Some((inner, time_value_reference)), _) => Box::into_raw(Box::new(Fmi3Instance {
                 inner,

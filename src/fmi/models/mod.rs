@@ -1,14 +1,17 @@
 //! The three FMU models, one variable table each, the variable blocks they
-//! share, the plant-controller connections, and the registry that lists them.
+//! share, the plant-controller connections, the registry that lists them,
+//! and the pass-through baseline the benchmarks fly beside them.
 
 mod blocks;
 mod closed_loop;
 pub mod connections;
 mod controller;
+mod pass_through;
 mod plant;
 pub mod registry;
 
 pub use blocks::MissionLegs;
 pub use closed_loop::ClosedLoopFmu;
 pub use controller::ControllerFmu;
+pub use pass_through::{PASS_THROUGH_WIDTH, PassThroughFmu};
 pub use plant::PlantFmu;

@@ -1,8 +1,15 @@
 //! The one list of this binary's models. A binding or a tool that needs to
 //! do something for every model (find the one a GUID names, write every
 //! model description) gives a [`Visitor`] to [`for_each_model`].
+//!
+//! The product models are [`for_each_model`]'s: they have a committed model
+//! description and an `.fmu` in `target/fmu/`. A bench model
+//! ([`for_each_bench_model`], the pass-through baseline) lives in the same
+//! binary so that it is served by the same entry points, and a master can
+//! instantiate it by its GUID ([`for_each_instantiable_model`]), but it is
+//! packaged only by `make bench-fmus`, into `target/fmu/bench/`.
 
-use super::{ClosedLoopFmu, ControllerFmu, PlantFmu};
+use super::{ClosedLoopFmu, ControllerFmu, PassThroughFmu, PlantFmu};
 use crate::fmi::core::CoSimulation;
 
 /// Something done for each model type.
@@ -16,6 +23,18 @@ pub fn for_each_model(visitor: &mut impl Visitor) {
     visitor.visit::<PlantFmu>();
     visitor.visit::<ControllerFmu>();
     visitor.visit::<ClosedLoopFmu>();
+}
+
+/// Visits the models built for benchmarks only: the pass-through baseline.
+pub fn for_each_bench_model(visitor: &mut impl Visitor) {
+    visitor.visit::<PassThroughFmu>();
+}
+
+/// Visits every model `fmiInstantiate` can find by GUID: the product models,
+/// then the bench models.
+pub fn for_each_instantiable_model(visitor: &mut impl Visitor) {
+    for_each_model(visitor);
+    for_each_bench_model(visitor);
 }
 
 /// The model identifiers, in [`for_each_model`]'s order.
