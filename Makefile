@@ -2,7 +2,7 @@
 CARGO ?= cargo
 
 .PHONY: uq test lint rust-lint python-lint rust-test python-test importer-test rust-fmi-test importer-table \
-	fmus build-tools venv descriptions bench bench-uq instructions mutants clean
+	fmus bench-fmus build-tools venv descriptions bench bench-fmpy bench-uq instructions mutants clean
 
 VENV := .venv
 PYTHON := $(VENV)/bin/python
@@ -47,6 +47,11 @@ fmus: build-tools
 	$(CARGO) build --locked --release -p hexa_airship -p hexa_airship_packaging
 	PATH="$(abspath $(BUILD_VENV))/bin:$$PATH" $(CARGO) zigbuild --locked --release --lib -p hexa_airship --target $(PORTABLE_TARGET)
 	./target/release/hexa_airship_packaging fmus $(PORTABLE_LIBRARY) $(FMU_DIR)
+
+## bench-fmus: the benchmarks' pass-through baseline, HexaPassThrough (FMI 2.0 and 3.0), built
+## from the same binary as the FMUs into target/fmu/bench/, apart from the product's FMUs.
+bench-fmus: fmus
+	./target/release/hexa_airship_packaging bench-fmus $(PORTABLE_LIBRARY) $(FMU_DIR)/bench
 
 ## build-tools: cargo-zigbuild and zig (pinned, from PyPI) in target/build-tools-venv.
 build-tools: $(BUILD_VENV)/.installed
@@ -118,9 +123,14 @@ python-lint: venv
 rust-test:
 	$(CARGO) test --locked --release
 
-## bench: the criterion scenes (not part of test).
+## bench: the criterion scenes, the FMU through its C ABI among them (not part of test).
 bench:
 	$(CARGO) bench --locked --bench airship
+
+## bench-fmpy: fmpy.simulate_fmu of the 150 s mission (0.01 s output interval, one
+## instance reused), HexaAirship and the HexaPassThrough baseline (not part of test).
+bench-fmpy: bench-fmus venv
+	$(PYTHON) tools/bench_fmpy.py $(FMU_DIR)/HexaAirship.fmu $(FMU_DIR)/bench/HexaPassThrough.fmu
 
 ## instructions: the deterministic benchmark, instruction counts under callgrind (not part of test).
 instructions:

@@ -9,6 +9,7 @@
 //!                 fmi2SetReal of its 6 inputs, fmi2DoStep, fmi2GetReal of its 45 outputs
 //!   pass-through  HexaPassThrough the same way (6 inputs set, 45 outputs got): the FMI layer alone
 //!   core          the same closed loop without FMI (ClosedLoop::advance_to per step)
+//!   derivative    STEPS plant derivatives at the state of the criterion scene (STEP_S unused)
 //! ```
 
 #[path = "../benches/common/fmu_driver.rs"]
@@ -16,8 +17,10 @@ mod fmu_driver;
 
 use fmu_driver::FmuRun;
 use hexa_airship::fmi::{ClosedLoopFmu, PassThroughFmu};
-use hexa_airship::params::Ambient;
+use hexa_airship::params::{Ambient, VehicleParams};
+use hexa_airship::physics::{Plant, PlantInput, PlantState};
 use hexa_airship::sim::{ClosedLoop, ClosedLoopConfig};
+use nalgebra::Vector3;
 use std::hint::black_box;
 use std::process::ExitCode;
 
@@ -35,7 +38,7 @@ fn main() -> ExitCode {
         _ => None,
     };
     let Some((scene, (steps, step_s))) = parsed else {
-        eprintln!("usage: fmu_steps airship|pass-through|core STEPS STEP_S");
+        eprintln!("usage: fmu_steps airship|pass-through|core|derivative STEPS STEP_S");
         return ExitCode::FAILURE;
     };
     let checksum = match scene {
@@ -48,8 +51,19 @@ fn main() -> ExitCode {
             }
             cl.state().position().sum()
         }
+        "derivative" => {
+            // The state and input of the criterion scene `a_plant_derivative`.
+            let plant = Plant::new(VehicleParams::default(), Ambient::NOMINAL).expect("plant");
+            let mut state = PlantState::at_rest(Vector3::new(1.0, 2.0, 3.0), 0.3, 700.0);
+            state.vector[3] = 0.4;
+            state.vector[10] = 0.1;
+            let input = PlantInput::uniform(710.0);
+            (0..steps)
+                .map(|_| plant.derivative(black_box(&state), black_box(&input)).vector[3])
+                .sum()
+        }
         _ => {
-            eprintln!("fmu_steps: unknown scene {scene} (airship, pass-through or core)");
+            eprintln!("fmu_steps: unknown scene {scene} (airship, pass-through, core or derivative)");
             return ExitCode::FAILURE;
         }
     };

@@ -12,6 +12,7 @@
 #   per-step scenes     instructions per communication step of tools/fmu_steps.rs,
 #                       counted as (count of 2N steps - count of N steps) / N, so
 #                       that start-up, instantiation and initialization cancel:
+#     derivative               one plant derivative (the state of criterion's a_plant_derivative)
 #     core_step_1ms            the closed loop without FMI (ClosedLoop::advance_to)
 #     fmu_step_1ms             HexaAirship through its FMI 2.0 C entry points:
 #                              fmi2SetReal (6 inputs), fmi2DoStep, fmi2GetReal (45 outputs)
@@ -60,6 +61,7 @@ per_step() {
 }
 
 count mission_150s target/release/airship_mission --duration-s 150 --output-interval-s 150
+per_step derivative 100000 derivative 0
 per_step core_step_1ms 10000 core 0.001
 per_step fmu_step_1ms 10000 airship 0.001
 per_step pass_through_step 10000 pass-through 0.001
