@@ -29,4 +29,4 @@ pub mod models;
 pub mod ssp;
 
 pub use documents::{ModelDocument, bench_model_documents, model_documents};
-pub use models::{ClosedLoopFmu, ControllerFmu, PassThroughFmu, PlantFmu};
+pub use models::{ClosedLoopFmu, ControllerFmu, PASS_THROUGH_WIDTH, PassThroughFmu, PlantFmu};

@@ -458,17 +458,20 @@ pub type PlantView<M> = fn(&M) -> (&Plant, &PlantState);
 /// The plant's outputs: state, attitude, rotor speeds, lift and densities.
 pub fn plant_outputs<M: 'static>(b: &mut TableBuilder<M>, view: PlantView<M>) -> Refs {
     let mut refs = Vec::new();
-    let s = move |m: &M| *view(m).1;
+    // The state by reference: a read copies one value, not the whole state.
+    fn state<M>(view: PlantView<M>, m: &M) -> &PlantState {
+        view(m).1
+    }
     refs.extend(b.output(
         "r",
         3,
         RealAttrs::unit("m"),
         "Position of B in S_G (z up)",
-        move |m, i| s(m).position()[i],
+        move |m, i| state(view, m).position()[i],
     ));
     refs.extend(
         b.output("v", 3, RealAttrs::unit("m/s"), "Velocity of B in S_G", move |m, i| {
-            s(m).velocity()[i]
+            state(view, m).velocity()[i]
         }),
     );
     refs.extend(
@@ -480,7 +483,7 @@ pub fn plant_outputs<M: 'static>(b: &mut TableBuilder<M>, view: PlantView<M>) ->
                 .min(-std::f64::consts::PI)
                 .max(std::f64::consts::PI),
             "Roll angle phi, 1-2-3 Euler sequence",
-            move |m, _| s(m).euler().phi,
+            move |m, _| state(view, m).euler().phi,
         ),
     );
     refs.extend(
@@ -492,7 +495,7 @@ pub fn plant_outputs<M: 'static>(b: &mut TableBuilder<M>, view: PlantView<M>) ->
                 .min(-std::f64::consts::PI / 2.0)
                 .max(std::f64::consts::PI / 2.0),
             "Pitch angle theta, 1-2-3 Euler sequence",
-            move |m, _| s(m).euler().theta,
+            move |m, _| state(view, m).euler().theta,
         ),
     );
     refs.extend(
@@ -504,7 +507,7 @@ pub fn plant_outputs<M: 'static>(b: &mut TableBuilder<M>, view: PlantView<M>) ->
                 .min(-std::f64::consts::PI)
                 .max(std::f64::consts::PI),
             "Yaw angle psi, 1-2-3 Euler sequence",
-            move |m, _| s(m).euler().psi,
+            move |m, _| state(view, m).euler().psi,
         ),
     );
     refs.extend(b.output(
@@ -512,21 +515,21 @@ pub fn plant_outputs<M: 'static>(b: &mut TableBuilder<M>, view: PlantView<M>) ->
         4,
         RealAttrs::unit("1").min(-1.0).max(1.0),
         "Attitude as the body-to-ground unit quaternion (q_x, q_y, q_z, q_w); D^{B/G} = R(q)^T; renormalised to unit length",
-        move |m, i| s(m).quaternion().normalize().coords[i],
+        move |m, i| state(view, m).quaternion().normalize().coords[i],
     ));
     refs.extend(b.output(
         "Omega",
         3,
         RealAttrs::unit("rad/s"),
         "Body rate Omega of S_B relative to S_G, in S_B",
-        move |m, i| s(m).body_rate()[i],
+        move |m, i| state(view, m).body_rate()[i],
     ));
     refs.extend(b.output(
         "omega",
         6,
         RealAttrs::unit("rad/s").min(0.0),
         "Rotor speed w_i (4)",
-        move |m, i| s(m).rotor_speeds()[i],
+        move |m, i| state(view, m).rotor_speeds()[i],
     ));
     refs.extend(b.output(
         "F_b",
