@@ -2,7 +2,7 @@
 CARGO ?= cargo
 
 .PHONY: uq test lint rust-lint python-lint rust-test python-test importer-test rust-fmi-test importer-table \
-	fmus bench-fmus build-tools venv descriptions bench bench-fmpy bench-uq instructions mutants clean
+	fmus bench-fmus build-tools venv descriptions bench bench-cpu bench-fmpy bench-uq instructions mutants clean
 
 VENV := .venv
 PYTHON := $(VENV)/bin/python
@@ -126,6 +126,12 @@ rust-test:
 ## bench: the criterion scenes, the FMU through its C ABI among them (not part of test).
 bench:
 	$(CARGO) bench --locked --bench airship
+
+## bench-cpu: CPU time per derivative, per step (core, FMU, pass-through) and of the mission,
+## which unlike the wall clock does not count waiting for a core (not part of test).
+bench-cpu:
+	$(CARGO) build --locked --release --bin airship_mission --example fmu_steps
+	python3 tools/cpu_times.py
 
 ## bench-fmpy: fmpy.simulate_fmu of the 150 s mission (0.01 s output interval, one
 ## instance reused), HexaAirship and the HexaPassThrough baseline (not part of test).

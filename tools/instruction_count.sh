@@ -17,6 +17,7 @@
 #     fmu_step_1ms             HexaAirship through its FMI 2.0 C entry points:
 #                              fmi2SetReal (6 inputs), fmi2DoStep, fmi2GetReal (45 outputs)
 #     pass_through_step        HexaPassThrough the same way: the FMI layer alone
+#     core_step_10ms           the closed loop without FMI, 10 ms per call (10 samples)
 #     fmu_step_10ms            HexaAirship at FMPy's 0.01 s output interval
 #                              (10 controller samples per communication step)
 set -euo pipefail
@@ -65,4 +66,5 @@ per_step derivative 100000 derivative 0
 per_step core_step_1ms 10000 core 0.001
 per_step fmu_step_1ms 10000 airship 0.001
 per_step pass_through_step 10000 pass-through 0.001
+per_step core_step_10ms 1000 core 0.01
 per_step fmu_step_10ms 1000 airship 0.01
