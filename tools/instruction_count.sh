@@ -11,7 +11,9 @@
 #                       count is the closed loop plus process start-up (~0.3 M).
 #   per-step scenes     instructions per communication step of tools/fmu_steps.rs,
 #                       counted as (count of 2N steps - count of N steps) / N, so
-#                       that start-up, instantiation and initialization cancel:
+#                       that start-up, instantiation and initialization cancel;
+#                       and the calls to malloc the N extra steps made (0: no
+#                       allocation per step):
 #     derivative               one plant derivative (the state of criterion's a_plant_derivative)
 #     core_step_1ms            the closed loop without FMI (ClosedLoop::advance_to)
 #     fmu_step_1ms             HexaAirship through its FMI 2.0 C entry points:
@@ -51,14 +53,30 @@ count() {
         "$name" "$total" "$(awk -v n="$total" 'BEGIN { printf "%.1f million", n / 1e6 }')" "$out_dir/$name.out"
 }
 
+# mallocs FILE: the number of calls to malloc a callgrind output records.
+mallocs() {
+    awk '
+        match($0, /^c?fn=\([0-9]+\)/) {
+            id = substr($0, RSTART, RLENGTH); sub(/^c?fn=/, "", id)
+            if (substr($0, RLENGTH + 1) == " malloc") is_malloc[id] = 1
+            pending = ($0 ~ /^cfn=/) && (id in is_malloc)
+            next
+        }
+        pending && /^calls=/ { split($0, c, /[= ]/); total += c[2] }
+        { pending = 0 }
+        END { print total + 0 }
+    ' "$1"
+}
+
 # per_step NAME N SCENE STEP_S: instructions per step of `fmu_steps SCENE`, from runs of N and 2N steps.
 per_step() {
     local name=$1 n=$2 scene=$3 step=$4
     local once twice
     once=$(instructions "$name.N" target/release/examples/fmu_steps "$scene" "$n" "$step")
     twice=$(instructions "$name.2N" target/release/examples/fmu_steps "$scene" $((2 * n)) "$step")
-    printf '%-18s %12d instructions per step ((%d - %d) / %d; callgrind_annotate %s)\n' \
-        "$name" $(((twice - once) / n)) "$twice" "$once" "$n" "$out_dir/$name.2N.out"
+    local allocations=$(($(mallocs "$out_dir/$name.2N.out") - $(mallocs "$out_dir/$name.N.out")))
+    printf '%-18s %12d instructions per step ((%d - %d) / %d), %d allocations in the extra %d steps (callgrind_annotate %s)\n' \
+        "$name" $(((twice - once) / n)) "$twice" "$once" "$n" "$allocations" "$n" "$out_dir/$name.2N.out"
 }
 
 count mission_150s target/release/airship_mission --duration-s 150 --output-interval-s 150
