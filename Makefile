@@ -2,7 +2,7 @@
 CARGO ?= cargo
 
 .PHONY: uq test lint rust-lint python-lint rust-test python-test importer-test rust-fmi-test importer-table \
-	fmus mission-bin build-tools venv descriptions bench bench-uq instructions mutants clean
+	fmus mission-bin bench-fmus build-tools venv descriptions bench bench-cpu bench-fmpy bench-uq instructions mutants clean
 
 VENV := .venv
 PYTHON := $(VENV)/bin/python
@@ -53,6 +53,11 @@ fmus: build-tools
 ## mission-bin: the core library's CLI, built for this host: the run the FMU tests compare with.
 mission-bin:
 	$(CARGO) build --locked --release --bin airship_mission
+
+## bench-fmus: the benchmarks' pass-through baseline, HexaPassThrough (FMI 2.0 and 3.0), built
+## from the same binary as the FMUs into target/fmu/bench/, apart from the product's FMUs.
+bench-fmus: fmus
+	$(PORTABLE_DIR)/hexa_airship_packaging bench-fmus $(PORTABLE_LIBRARY) $(FMU_DIR)/bench
 
 ## build-tools: cargo-zigbuild and zig (pinned, from PyPI) in target/build-tools-venv.
 build-tools: $(BUILD_VENV)/.installed
@@ -124,13 +129,20 @@ python-lint: venv
 rust-test:
 	$(CARGO) test --locked --release
 
-## bench: the criterion scenes (not part of test).
+## bench: the criterion scenes, the FMU through its C ABI among them (not part of test).
 bench:
 	$(CARGO) bench --locked --bench airship
 
-## bench-uq: wall time of the default studies, FMPy's per-step overhead, profile.
-bench-uq: fmus venv
-	$(PYTHON) python/benchmarks/bench_uq.py
+## bench-cpu: CPU time per derivative, per step (core, FMU, pass-through) and of the mission,
+## which unlike the wall clock does not count waiting for a core (not part of test).
+bench-cpu:
+	$(CARGO) build --locked --release --bin airship_mission --example fmu_steps
+	python3 tools/cpu_times.py
+
+## bench-fmpy: fmpy.simulate_fmu of the 150 s mission (0.01 s output interval, one
+## instance reused), HexaAirship and the HexaPassThrough baseline (not part of test).
+bench-fmpy: bench-fmus venv
+	$(PYTHON) tools/bench_fmpy.py $(FMU_DIR)/HexaAirship.fmu $(FMU_DIR)/bench/HexaPassThrough.fmu
 
 ## instructions: the deterministic benchmark, instruction counts under callgrind (not part of test).
 instructions:

@@ -19,7 +19,7 @@ use crate::fmi::c_abi::{
 };
 use crate::fmi::core::logging::CATEGORIES;
 use crate::fmi::core::{Category, CoSimulation, Instance, Logger, ModelState, Session, Status};
-use crate::fmi::models::registry::{Visitor, for_each_model};
+use crate::fmi::models::registry::{Visitor, for_each_instantiable_model};
 use std::ffi::{CStr, CString, c_char, c_int};
 use std::panic::catch_unwind;
 use std::sync::Arc;
@@ -251,7 +251,7 @@ pub unsafe extern "C" fn fmi2Instantiate(
             instance: None,
             problems: Vec::new(),
         };
-        for_each_model(&mut finder);
+        for_each_instantiable_model(&mut finder);
         match (finder.instance, finder.logger) {
             (Some(inner), _) => Box::into_raw(Box::new(Fmi2Instance {
                 inner,
