@@ -2,7 +2,7 @@
 CARGO ?= cargo
 
 .PHONY: uq test lint rust-lint python-lint rust-test python-test importer-test rust-fmi-test importer-table \
-	fmus build-tools venv descriptions bench bench-uq instructions mutants clean
+	fmus build-tools venv descriptions bench bench-ensemble bench-uq instructions mutants clean
 
 VENV := .venv
 PYTHON := $(VENV)/bin/python
@@ -121,6 +121,10 @@ rust-test:
 ## bench: the criterion scenes (not part of test).
 bench:
 	$(CARGO) bench --locked --bench airship
+
+## bench-ensemble: missions per second of the ensemble (N = 8, 100, 1000) against scalar loops (not part of test).
+bench-ensemble:
+	$(CARGO) bench --locked --bench ensemble
 
 ## instructions: the deterministic benchmark, instruction counts under callgrind (not part of test).
 instructions:

@@ -6,6 +6,7 @@
 //! the paper's matrix (42). The plant integrates a unit quaternion `q` whose
 //! rotation matrix is `D^T` (body to ground), so `D = R(q)^T`.
 
+use crate::numerics::lanes::Real;
 use nalgebra::{Matrix3, Quaternion, Rotation3, UnitQuaternion, Vector3};
 
 /// Unit vector `e3` (along `z_G` or `z_B`, up).
@@ -83,18 +84,21 @@ pub fn attitude_matrix_from_quaternion(q: &Quaternion<f64>) -> Matrix3<f64> {
 ///      [s(xy - zw),        1 - s(x^2 + z^2),   s(yz + xw)       ],
 ///      [s(xz + yw),        s(yz - xw),         1 - s(x^2 + y^2) ]]
 /// ```
-#[inline]
-pub fn attitude_rows(q: &[f64; 4]) -> [[f64; 3]; 3] {
+///
+/// Generic over the number type ([`Real`]): one vehicle or one per lane.
+#[inline(always)]
+pub fn attitude_rows<R: Real>(q: &[R; 4]) -> [[R; 3]; 3] {
     let [x, y, z, w] = *q;
-    let s = 2.0 / (x * x + y * y + z * z + w * w);
+    let one = R::splat(1.0);
+    let s = R::splat(2.0) / (x * x + y * y + z * z + w * w);
     let (xs, ys, zs) = (x * s, y * s, z * s);
     let (xx, yy, zz) = (x * xs, y * ys, z * zs);
     let (xy, xz, yz) = (x * ys, x * zs, y * zs);
     let (wx, wy, wz) = (w * xs, w * ys, w * zs);
     [
-        [1.0 - (yy + zz), xy + wz, xz - wy],
-        [xy - wz, 1.0 - (xx + zz), yz + wx],
-        [xz + wy, yz - wx, 1.0 - (xx + yy)],
+        [one - (yy + zz), xy + wz, xz - wy],
+        [xy - wz, one - (xx + zz), yz + wx],
+        [xz + wy, yz - wx, one - (xx + yy)],
     ]
 }
 
@@ -114,11 +118,12 @@ pub fn quaternion_rate(q: &Quaternion<f64>, body_rate: &Vector3<f64>) -> Quatern
 /// [`quaternion_rate`] on components `q = (q_x, q_y, q_z, q_w)`, returning
 /// `dq/dt` in the same order: the Hamilton product `q (Omega / 2, 0)` written
 /// out.
-#[inline]
-pub fn quaternion_rate_components(q: &[f64; 4], body_rate: &[f64; 3]) -> [f64; 4] {
+#[inline(always)]
+pub fn quaternion_rate_components<R: Real>(q: &[R; 4], body_rate: &[R; 3]) -> [R; 4] {
     // Halving the rate first is exact (a power of two), one product instead of four.
     let [x, y, z, w] = *q;
-    let [p, r, t] = body_rate.map(|c| 0.5 * c);
+    let half = R::splat(0.5);
+    let [p, r, t] = [half * body_rate[0], half * body_rate[1], half * body_rate[2]];
     [
         w * p + y * t - z * r,
         w * r - x * t + z * p,

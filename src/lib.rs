@@ -7,14 +7,14 @@
 //! - [`physics`]: the plant, a pure state-derivative function (no FMI).
 //! - [`control`]: position and attitude laws, allocation, mission reference,
 //!   the sampled controller.
-//! - [`sim`]: the closed-loop simulation.
+//! - [`sim`]: the closed-loop simulation, and the ensemble of N vehicles in SIMD lanes.
 //! - [`numerics`]: RK4 and the one rule for comparing instants.
 //! - [`params`]: Table 1 and Table 2 parameter sets, validated.
 //! - [`frames`]: attitude conventions (1-2-3 Euler angles, quaternion).
 //! - [`fmi`]: the FMUs: a version-neutral core, the FMI 2.0 binding, the models.
 #![warn(missing_docs)]
-// The C entry points in `fmi::fmi2` are the only unsafe code; they allow it
-// where they need it.
+// The C entry points in `fmi` and the instruction-set dispatch of
+// `sim::ensemble` are the only unsafe code; they allow it where they need it.
 #![deny(unsafe_code)]
 
 pub mod control;

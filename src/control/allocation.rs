@@ -1,5 +1,6 @@
 //! Minimum-norm control allocation (43)-(44).
 
+use crate::numerics::lanes::{Real, array};
 use crate::params::ParamError;
 use crate::physics::rotors::effort_matrix;
 use nalgebra::{Matrix4, Matrix6x4, Vector6};
@@ -42,16 +43,30 @@ impl Allocation {
 
     /// Thrust commands `fbar = F^T (F F^T)^-1 [Fbar_c; Tbar_c]` (43), N.
     pub fn thrusts_n(&self, force_n: f64, torque_n_m: &nalgebra::Vector3<f64>) -> Vector6<f64> {
+        Vector6::from(self.thrusts_of(force_n, &torque_n_m.data.0[0]))
+    }
+
+    /// [`Allocation::thrusts_n`] for one vehicle or one per lane ([`Real`]).
+    #[inline(always)]
+    pub fn thrusts_of<R: Real>(&self, force_n: R, torque_n_m: &[R; 3]) -> [R; 6] {
         let p = &self.pseudo_inverse;
-        let u = [force_n, torque_n_m.x, torque_n_m.y, torque_n_m.z];
-        Vector6::from_fn(|i, _| p[(i, 0)] * u[0] + p[(i, 1)] * u[1] + p[(i, 2)] * u[2] + p[(i, 3)] * u[3])
+        let u = [force_n, torque_n_m[0], torque_n_m[1], torque_n_m[2]];
+        let c = |i: usize, j: usize| R::splat(p[(i, j)]);
+        array(|i| c(i, 0) * u[0] + c(i, 1) * u[1] + c(i, 2) * u[2] + c(i, 3) * u[3])
     }
 
     /// Rotor speed commands (44): `wbar_i = sqrt(max(fbar_i, 0) / k_f)`,
     /// clamped to `[0, wbar_max]`, rad/s.
     pub fn rotor_speeds_rad_s(&self, force_n: f64, torque_n_m: &nalgebra::Vector3<f64>) -> Vector6<f64> {
-        self.thrusts_n(force_n, torque_n_m)
-            .map(|f| (f.max(0.0) / self.k_f).sqrt().min(self.omega_max_rad_s))
+        Vector6::from(self.rotor_speeds_of(force_n, &torque_n_m.data.0[0]))
+    }
+
+    /// [`Allocation::rotor_speeds_rad_s`] for one vehicle or one per lane.
+    #[inline(always)]
+    pub fn rotor_speeds_of<R: Real>(&self, force_n: R, torque_n_m: &[R; 3]) -> [R; 6] {
+        let (zero, k_f, max) = (R::splat(0.0), R::splat(self.k_f), R::splat(self.omega_max_rad_s));
+        let f = self.thrusts_of(force_n, torque_n_m);
+        array(|i| (f[i].max_of(zero) / k_f).sqrt().min_of(max))
     }
 }
 

@@ -10,9 +10,9 @@
 //! `sin(psibar)`, `cos(psibar)` ([`AttitudeCommand::new`]). The angles are
 //! still computed, once, because they are outputs.
 
-use super::saturation::saturate;
 use crate::frames::Euler123;
 use crate::numerics::angles::atan2;
+use crate::numerics::lanes::{Real, array, splat_array};
 use nalgebra::{Matrix3, Vector3};
 
 /// The attitude command of one sample: magnitude, angles and matrix.
@@ -30,23 +30,46 @@ impl AttitudeCommand {
     /// From the force command `Fbar_G` (N, `S_G`, with `Fbar_G_3 > 0`) and the
     /// heading command `psibar` (rad), (39)-(42).
     pub fn new(force_cmd_g_n: &Vector3<f64>, heading_cmd_rad: f64) -> Self {
+        let cmd = AttitudeCommandOf::new(&force_cmd_g_n.data.0[0], heading_cmd_rad);
+        let [phi, theta, psi] = cmd.angles;
+        Self {
+            force_magnitude_n: cmd.force_magnitude_n,
+            angles: Euler123 { phi, theta, psi },
+            rows: cmd.rows,
+        }
+    }
+}
+
+/// [`AttitudeCommand`] for one vehicle or one per lane ([`Real`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct AttitudeCommandOf<R> {
+    /// Force magnitude command `Fbar_c = |Fbar_G|`, N.
+    pub force_magnitude_n: R,
+    /// `[phibar, thetabar, psibar]`, rad.
+    pub angles: [R; 3],
+    /// `Dbar` of (42), row by row.
+    pub rows: [[R; 3]; 3],
+}
+
+impl<R: Real> AttitudeCommandOf<R> {
+    /// [`AttitudeCommand::new`], the heading command (rad) shared by the lanes,
+    /// so that its sine and cosine are taken once.
+    #[inline(always)]
+    pub fn new(force_cmd_g_n: &[R; 3], heading_cmd_rad: f64) -> Self {
         let f = force_cmd_g_n;
-        let magnitude = (f.x * f.x + f.y * f.y + f.z * f.z).sqrt();
-        let [n1, n2, n3] = [
-            force_cmd_g_n.x / magnitude,
-            force_cmd_g_n.y / magnitude,
-            force_cmd_g_n.z / magnitude,
+        let magnitude = (f[0] * f[0] + f[1] * f[1] + f[2] * f[2]).sqrt();
+        let [n1, n2, n3] = [f[0] / magnitude, f[1] / magnitude, f[2] / magnitude];
+        let angles = [
+            (-n2).zip_map(n3, atan2),
+            n1.clamp_to(R::splat(-1.0), R::splat(1.0)).map(f64::asin),
+            R::splat(heading_cmd_rad),
         ];
-        let angles = Euler123 {
-            phi: atan2(-n2, n3),
-            theta: n1.clamp(-1.0, 1.0).asin(),
-            psi: heading_cmd_rad,
-        };
         // cos and sin of thetabar and phibar, from n (module documentation).
         let rho = (n2 * n2 + n3 * n3).sqrt();
         let (s2, c2) = (n1, rho);
         let (s1, c1) = (-n2 / rho, n3 / rho);
         let (s3, c3) = heading_cmd_rad.sin_cos();
+        let (s3, c3) = (R::splat(s3), R::splat(c3));
         let rows = [
             [c2 * c3, c1 * s3 + s1 * s2 * c3, s1 * s3 - c1 * s2 * c3],
             [-c2 * s3, c1 * c3 - s1 * s2 * s3, s1 * c3 + c1 * s2 * s3],
@@ -91,13 +114,13 @@ pub struct AttitudeLaw {
 /// The 1-2-3 angles (rad) of `A B^T` for row-major `A`, `B`, from the five
 /// entries that [`Euler123::from_matrix`] reads: `(A B^T)_ij = a_i . b_j`
 /// (with the `atan2` of [`crate::numerics::angles`]).
-#[inline]
-fn euler_of_a_bt(a: &[[f64; 3]; 3], b: &[[f64; 3]; 3]) -> [f64; 3] {
+#[inline(always)]
+fn euler_of_a_bt<R: Real>(a: &[[R; 3]; 3], b: &[[R; 3]; 3]) -> [R; 3] {
     let dot = |i: usize, j: usize| a[i][0] * b[j][0] + a[i][1] * b[j][1] + a[i][2] * b[j][2];
     [
-        atan2(-dot(2, 1), dot(2, 2)),
-        dot(2, 0).clamp(-1.0, 1.0).asin(),
-        atan2(-dot(1, 0), dot(0, 0)),
+        (-dot(2, 1)).zip_map(dot(2, 2), atan2),
+        dot(2, 0).clamp_to(R::splat(-1.0), R::splat(1.0)).map(f64::asin),
+        (-dot(1, 0)).zip_map(dot(0, 0), atan2),
     ]
 }
 
@@ -126,20 +149,25 @@ impl AttitudeLaw {
         ))
     }
 
-    /// [`AttitudeLaw::unsaturated_torque_n_m`] on rows and arrays; the cross
-    /// products with `e3` and the diagonal `J`, `K3`, `K4` written out.
-    #[inline]
-    pub fn unsaturated_torque_of(
+    /// [`AttitudeLaw::unsaturated_torque_n_m`] on rows and arrays, for one
+    /// vehicle or one per lane ([`Real`]); the cross products with `e3` and
+    /// the diagonal `J`, `K3`, `K4` written out.
+    #[inline(always)]
+    pub fn unsaturated_torque_of<R: Real>(
         &self,
-        d: &[[f64; 3]; 3],
-        d_cmd: &[[f64; 3]; 3],
-        om: &[f64; 3],
-        signed_rotor_cmd_rad_s: f64,
-    ) -> [f64; 3] {
+        d: &[[R; 3]; 3],
+        d_cmd: &[[R; 3]; 3],
+        om: &[R; 3],
+        signed_rotor_cmd_rad_s: R,
+    ) -> [R; 3] {
         let eps = euler_of_a_bt(d, d_cmd);
-        let (j, k3, k4) = (&self.inertia_kg_m2, &self.k3, &self.k4);
-        let restoring = self.cb_above_cm_m * self.lift_n;
-        let gyro = self.rotor_inertia_kg_m2 * signed_rotor_cmd_rad_s;
+        let (j, k3, k4): ([R; 3], [R; 3], [R; 3]) = (
+            splat_array(&self.inertia_kg_m2),
+            splat_array(&self.k3),
+            splat_array(&self.k4),
+        );
+        let restoring = R::splat(self.cb_above_cm_m * self.lift_n);
+        let gyro = R::splat(self.rotor_inertia_kg_m2) * signed_rotor_cmd_rad_s;
         // -(e3 x D e3) d F_b = (D23, -D13, 0) d F_b; Omega x e3 = (Omega_2, -Omega_1, 0).
         let j_om = [j[0] * om[0], j[1] * om[1], j[2] * om[2]];
         let om_x_j_om = [
@@ -171,17 +199,17 @@ impl AttitudeLaw {
     }
 
     /// [`AttitudeLaw::torque_command_n_m`] on rows and arrays.
-    #[inline]
-    pub fn torque_command_of(
+    #[inline(always)]
+    pub fn torque_command_of<R: Real>(
         &self,
-        d: &[[f64; 3]; 3],
-        d_cmd: &[[f64; 3]; 3],
-        om: &[f64; 3],
-        signed_rotor_cmd_rad_s: f64,
-    ) -> [f64; 3] {
+        d: &[[R; 3]; 3],
+        d_cmd: &[[R; 3]; 3],
+        om: &[R; 3],
+        signed_rotor_cmd_rad_s: R,
+    ) -> [R; 3] {
         let gamma = self.unsaturated_torque_of(d, d_cmd, om, signed_rotor_cmd_rad_s);
         let t_max = &self.torque_max_n_m;
-        std::array::from_fn(|i| saturate(gamma[i], -t_max[i], t_max[i]))
+        array(|i| gamma[i].saturate(R::splat(-t_max[i]), R::splat(t_max[i])))
     }
 }
 

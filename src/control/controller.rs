@@ -3,13 +3,14 @@
 //! per controller sample.
 
 use super::allocation::Allocation;
-use super::attitude::{AttitudeCommand, AttitudeLaw, rows_of};
+use super::attitude::{AttitudeCommandOf, AttitudeLaw, rows_of};
 use super::mission::Reference;
 use super::position::PositionLaw;
 use crate::frames::Euler123;
+use crate::numerics::lanes::Real;
 use crate::params::{ControllerParams, ParamError};
 use crate::physics::StaticBalance;
-use crate::physics::rotors::signed_sum;
+use crate::physics::rotors::signed_sum_of;
 use nalgebra::{Matrix3, Vector3, Vector6};
 
 /// What the controller measures of the plant at a sample.
@@ -152,28 +153,82 @@ impl Controller {
     /// One controller sample, without changing the controller:
     /// (32)-(35), (39)-(42), (37)-(38), (43)-(44).
     pub fn evaluate(&self, reference: &Reference, y: &Measurement) -> ControllerOutput {
-        let force_cmd_g_n = self
-            .position
-            .force_command_n(&reference.position_m, &y.position_m, &y.velocity_m_s);
-        let attitude_cmd = AttitudeCommand::new(&force_cmd_g_n, reference.heading_rad);
-        let om = &y.body_rate_rad_s;
-        let torque_cmd_b_n_m = Vector3::from(self.attitude.torque_command_of(
-            &rows_of(&y.attitude),
+        let lanes = MeasurementOf {
+            position_m: y.position_m.data.0[0],
+            velocity_m_s: y.velocity_m_s.data.0[0],
+            attitude_rows: rows_of(&y.attitude),
+            body_rate_rad_s: y.body_rate_rad_s.data.0[0],
+        };
+        let out = self.evaluate_with(reference, &lanes, &self.previous_cmd_rad_s.data.0[0]);
+        let [phi, theta, psi] = out.attitude_cmd_rad;
+        ControllerOutput {
+            rotor_speed_cmd_rad_s: Vector6::from(out.rotor_speed_cmd_rad_s),
+            force_cmd_g_n: Vector3::from(out.force_cmd_g_n),
+            force_magnitude_cmd_n: out.force_magnitude_cmd_n,
+            torque_cmd_b_n_m: Vector3::from(out.torque_cmd_b_n_m),
+            attitude_cmd: Euler123 { phi, theta, psi },
+        }
+    }
+
+    /// [`Controller::evaluate`] for one vehicle or one per lane ([`Real`]),
+    /// with the previous sample's rotor commands `previous_cmd_rad_s` (rad/s)
+    /// given: the one implementation of the sample. The reference is shared.
+    #[inline(always)]
+    pub fn evaluate_with<R: Real>(
+        &self,
+        reference: &Reference,
+        y: &MeasurementOf<R>,
+        previous_cmd_rad_s: &[R; 6],
+    ) -> ControllerOutputOf<R> {
+        let force_cmd_g_n =
+            self.position
+                .force_command_of(&reference.position_m.data.0[0], &y.position_m, &y.velocity_m_s);
+        let attitude_cmd = AttitudeCommandOf::new(&force_cmd_g_n, reference.heading_rad);
+        let torque_cmd_b_n_m = self.attitude.torque_command_of(
+            &y.attitude_rows,
             &attitude_cmd.rows,
-            &[om.x, om.y, om.z],
-            signed_sum(&self.previous_cmd_rad_s),
-        ));
+            &y.body_rate_rad_s,
+            signed_sum_of(previous_cmd_rad_s),
+        );
         let rotor_speed_cmd_rad_s = self
             .allocation
-            .rotor_speeds_rad_s(attitude_cmd.force_magnitude_n, &torque_cmd_b_n_m);
-        ControllerOutput {
+            .rotor_speeds_of(attitude_cmd.force_magnitude_n, &torque_cmd_b_n_m);
+        ControllerOutputOf {
             rotor_speed_cmd_rad_s,
             force_cmd_g_n,
             force_magnitude_cmd_n: attitude_cmd.force_magnitude_n,
             torque_cmd_b_n_m,
-            attitude_cmd: attitude_cmd.angles,
+            attitude_cmd_rad: attitude_cmd.angles,
         }
     }
+}
+
+/// [`Measurement`] on arrays, for one vehicle or one per lane ([`Real`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct MeasurementOf<R> {
+    /// Position `r_G`, m.
+    pub position_m: [R; 3],
+    /// Velocity `v_G`, m/s.
+    pub velocity_m_s: [R; 3],
+    /// Attitude matrix `D = D^{B/G}`, row by row.
+    pub attitude_rows: [[R; 3]; 3],
+    /// Body rate `Omega`, rad/s.
+    pub body_rate_rad_s: [R; 3],
+}
+
+/// [`ControllerOutput`] on arrays, for one vehicle or one per lane ([`Real`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ControllerOutputOf<R> {
+    /// Rotor speed commands `wbar_1..6`, rad/s (44).
+    pub rotor_speed_cmd_rad_s: [R; 6],
+    /// Force command `Fbar_G` in `S_G`, N (32).
+    pub force_cmd_g_n: [R; 3],
+    /// Force magnitude command `Fbar_c = |Fbar_G|`, N.
+    pub force_magnitude_cmd_n: R,
+    /// Torque command `Tbar_c` in `S_B`, N m (37).
+    pub torque_cmd_b_n_m: [R; 3],
+    /// Attitude command `Dbar` as 1-2-3 Euler angles `[phibar, thetabar, psibar]`, rad.
+    pub attitude_cmd_rad: [R; 3],
 }
 
 #[cfg(test)]

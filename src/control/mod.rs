@@ -10,6 +10,6 @@ pub mod position;
 pub mod sampled;
 pub mod saturation;
 
-pub use controller::{Controller, ControllerOutput, Measurement};
+pub use controller::{Controller, ControllerOutput, ControllerOutputOf, Measurement, MeasurementOf};
 pub use mission::{Leg, Mission, Reference, Timeline};
-pub use sampled::SampledController;
+pub use sampled::{SampleGrid, SampledController};

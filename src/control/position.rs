@@ -1,6 +1,6 @@
 //! Saturated position law (32)-(35).
 
-use super::saturation::saturate;
+use crate::numerics::lanes::{Real, array, splat_array};
 use nalgebra::Vector3;
 
 /// The position controller's data: design mass and lift, gains and force box.
@@ -31,14 +31,28 @@ impl PositionLaw {
         position_m: &Vector3<f64>,
         velocity_m_s: &Vector3<f64>,
     ) -> Vector3<f64> {
-        let m = self.mass_kg;
-        let gain = |i: usize| self.k1[i] * (reference_m[i] - position_m[i]) * m - self.k2[i] * velocity_m_s[i] * m;
-        Vector3::new(
+        Vector3::from(self.unsaturated_force_of(&reference_m.data.0[0], &position_m.data.0[0], &velocity_m_s.data.0[0]))
+    }
+
+    /// [`PositionLaw::unsaturated_force_n`] on arrays, for one vehicle or one
+    /// per lane ([`Real`]); the reference `rbar` (m) is shared.
+    #[inline(always)]
+    pub fn unsaturated_force_of<R: Real>(
+        &self,
+        reference_m: &[f64; 3],
+        position_m: &[R; 3],
+        velocity_m_s: &[R; 3],
+    ) -> [R; 3] {
+        let m = R::splat(self.mass_kg);
+        let (k1, k2): ([R; 3], [R; 3]) = (splat_array(&self.k1), splat_array(&self.k2));
+        let error = |i: usize| R::splat(reference_m[i]) - position_m[i];
+        let gain = |i: usize| k1[i] * error(i) * m - k2[i] * velocity_m_s[i] * m;
+        [
             gain(0),
             gain(1),
-            (m * self.gravity_m_s2 - self.lift_n) + self.k1[2] * (reference_m[2] - position_m[2]) * m
-                - self.k2[2] * velocity_m_s[2] * m,
-        )
+            R::splat(self.mass_kg * self.gravity_m_s2 - self.lift_n) + k1[2] * error(2) * m
+                - k2[2] * velocity_m_s[2] * m,
+        ]
     }
 
     /// Force command `Fbar_G = sigma_[F_min, F_max](gamma_p)` (32), N in `S_G`.
@@ -48,8 +62,19 @@ impl PositionLaw {
         position_m: &Vector3<f64>,
         velocity_m_s: &Vector3<f64>,
     ) -> Vector3<f64> {
-        let gamma = self.unsaturated_force_n(reference_m, position_m, velocity_m_s);
-        Vector3::from_fn(|i, _| saturate(gamma[i], self.force_min_n[i], self.force_max_n[i]))
+        Vector3::from(self.force_command_of(&reference_m.data.0[0], &position_m.data.0[0], &velocity_m_s.data.0[0]))
+    }
+
+    /// [`PositionLaw::force_command_n`] on arrays, for one vehicle or one per lane.
+    #[inline(always)]
+    pub fn force_command_of<R: Real>(
+        &self,
+        reference_m: &[f64; 3],
+        position_m: &[R; 3],
+        velocity_m_s: &[R; 3],
+    ) -> [R; 3] {
+        let gamma = self.unsaturated_force_of(reference_m, position_m, velocity_m_s);
+        array(|i| gamma[i].saturate(R::splat(self.force_min_n[i]), R::splat(self.force_max_n[i])))
     }
 }
 

@@ -13,36 +13,24 @@ use super::controller::{Controller, ControllerOutput, Measurement};
 use super::mission::Reference;
 use crate::numerics::is_close;
 
-/// A [`Controller`] on a sample grid, with the output it holds.
-#[derive(Debug, Clone, serde::Serialize, serde::Deserialize)]
-pub struct SampledController {
-    controller: Controller,
+/// The sample grid `t_k = t_0 + k T_s` and how many samples were committed:
+/// the timing of a [`SampledController`], and of the ensemble, whose vehicles
+/// share it.
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct SampleGrid {
     period_s: f64,
     first_sample_s: f64,
     committed_samples: u64,
-    held: ControllerOutput,
-    reference: Reference,
 }
 
-impl SampledController {
-    /// A controller sampling every `period_s` (> 0) from `first_sample_s`,
-    /// holding its hover command ([`Controller::hover_output`]) for
-    /// `initial_reference` until its first sample.
-    pub fn new(controller: Controller, period_s: f64, first_sample_s: f64, initial_reference: Reference) -> Self {
-        let held = controller.hover_output(initial_reference.heading_rad);
+impl SampleGrid {
+    /// Samples every `period_s` (> 0) from `first_sample_s`, none committed.
+    pub fn new(period_s: f64, first_sample_s: f64) -> Self {
         Self {
-            controller,
             period_s,
             first_sample_s,
             committed_samples: 0,
-            held,
-            reference: initial_reference,
         }
-    }
-
-    /// The controller (its design model and its memory of the last commands).
-    pub fn controller(&self) -> &Controller {
-        &self.controller
     }
 
     /// Sample period `T_s`, s.
@@ -69,6 +57,72 @@ impl SampledController {
         time_s >= next || is_close(time_s, next)
     }
 
+    /// Counts the sample at [`SampleGrid::next_sample_time_s`] as committed.
+    pub fn commit(&mut self) {
+        self.committed_samples += 1;
+    }
+
+    /// How many samples were committed.
+    pub fn committed_samples(&self) -> u64 {
+        self.committed_samples
+    }
+}
+
+/// A [`Controller`] on a sample grid, with the output it holds.
+#[derive(Debug, Clone, serde::Serialize, serde::Deserialize)]
+pub struct SampledController {
+    controller: Controller,
+    #[serde(flatten)]
+    grid: SampleGrid,
+    held: ControllerOutput,
+    reference: Reference,
+}
+
+impl SampledController {
+    /// A controller sampling every `period_s` (> 0) from `first_sample_s`,
+    /// holding its hover command ([`Controller::hover_output`]) for
+    /// `initial_reference` until its first sample.
+    pub fn new(controller: Controller, period_s: f64, first_sample_s: f64, initial_reference: Reference) -> Self {
+        let held = controller.hover_output(initial_reference.heading_rad);
+        Self {
+            controller,
+            grid: SampleGrid::new(period_s, first_sample_s),
+            held,
+            reference: initial_reference,
+        }
+    }
+
+    /// The controller (its design model and its memory of the last commands).
+    pub fn controller(&self) -> &Controller {
+        &self.controller
+    }
+
+    /// Sample period `T_s`, s.
+    pub fn period_s(&self) -> f64 {
+        self.grid.period_s()
+    }
+
+    /// The instant of the next sample not yet committed, s.
+    pub fn next_sample_time_s(&self) -> f64 {
+        self.grid.next_sample_time_s()
+    }
+
+    /// The sample instant `t_0 + k T_s` that [`is_close`] to `time_s`, if any.
+    pub fn grid_instant_near(&self, time_s: f64) -> Option<f64> {
+        self.grid.grid_instant_near(time_s)
+    }
+
+    /// True if a sample is due at `time_s`: it is (up to rounding) or is past
+    /// the next sample instant.
+    pub fn is_due(&self, time_s: f64) -> bool {
+        self.grid.is_due(time_s)
+    }
+
+    /// The sample grid and the count of committed samples.
+    pub fn grid(&self) -> &SampleGrid {
+        &self.grid
+    }
+
     /// The output a sample with `reference` and measurement `y` would give,
     /// without changing anything.
     pub fn evaluate(&self, reference: &Reference, y: &Measurement) -> ControllerOutput {
@@ -81,7 +135,7 @@ impl SampledController {
         self.controller.commit(&output);
         self.held = output;
         self.reference = reference;
-        self.committed_samples += 1;
+        self.grid.commit();
     }
 
     /// Takes over the dynamic state of `from` (samples committed, held output
@@ -107,7 +161,7 @@ impl SampledController {
         if !commands_ok(&held.rotor_speed_cmd_rad_s) || !commands_ok(&previous) {
             return Err(format!("the saved rotor commands are outside [0, {omega_max}] rad/s"));
         }
-        self.committed_samples = from.committed_samples;
+        self.grid.committed_samples = from.grid.committed_samples;
         self.held = from.held;
         self.reference = from.reference;
         self.controller.set_previous_rotor_cmd_rad_s(previous);

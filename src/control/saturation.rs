@@ -1,16 +1,12 @@
 //! Component-wise saturation `sigma_[lo, hi]` of (34)-(35).
 
+use crate::numerics::lanes::Real;
 use nalgebra::Vector3;
 
 /// `sigma_[lo, hi](x)` of (35): `lo` below, `hi` above, `x` between.
+/// The same rule as [`Real::saturate`], which the lane kernels use.
 pub fn saturate(x: f64, lo: f64, hi: f64) -> f64 {
-    if x < lo {
-        lo
-    } else if x > hi {
-        hi
-    } else {
-        x
-    }
+    x.saturate(lo, hi)
 }
 
 /// Component-wise saturation (34) onto the box `[lo, hi]`.

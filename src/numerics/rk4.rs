@@ -1,7 +1,25 @@
 //! Classic fixed-step fourth-order Runge-Kutta (the paper's MATLAB set-up).
 
 use super::is_close;
+use super::lanes::{Real, array};
 use nalgebra::SVector;
+
+/// A vector field `x -> dx/dt` (autonomous over a step: the inputs are held,
+/// as by the controller's zero-order hold).
+pub trait VectorField<R, const N: usize> {
+    /// `dx/dt` at `x`.
+    fn at(&self, x: &[R; N]) -> [R; N];
+}
+
+/// A closure as a [`VectorField`].
+pub struct FnField<F>(pub F);
+
+impl<R, const N: usize, F: Fn(&[R; N]) -> [R; N]> VectorField<R, N> for FnField<F> {
+    #[inline(always)]
+    fn at(&self, x: &[R; N]) -> [R; N] {
+        (self.0)(x)
+    }
+}
 
 /// One RK4 step of length `h` of `dx/dt = f(x)` (autonomous over the step:
 /// the inputs are held, as by the controller's zero-order hold).
@@ -11,21 +29,31 @@ pub fn step<const N: usize>(
     h: f64,
     f: impl Fn(&SVector<f64, N>) -> SVector<f64, N>,
 ) -> SVector<f64, N> {
-    SVector::from(step_array(&x.data.0[0], h, |v| f(&SVector::from(*v)).data.0[0]))
+    SVector::from(step_array(
+        &x.data.0[0],
+        h,
+        &FnField(|v: &[f64; N]| f(&SVector::from(*v)).data.0[0]),
+    ))
 }
 
 /// [`step`] on arrays, each component computed as
 /// `x + (k1 + (k2 + k3) 2 + k4) (h/6)` with the stages at `x + k1 (h/2)`,
-/// `x + k2 (h/2)`, `x + k3 h`, in that order of operations.
-#[inline]
-pub fn step_array<const N: usize>(x: &[f64; N], h: f64, f: impl Fn(&[f64; N]) -> [f64; N]) -> [f64; N] {
-    let half = 0.5 * h;
-    let k1 = f(x);
-    let k2 = f(&std::array::from_fn(|i| x[i] + k1[i] * half));
-    let k3 = f(&std::array::from_fn(|i| x[i] + k2[i] * half));
-    let k4 = f(&std::array::from_fn(|i| x[i] + k3[i] * h));
-    let sixth = h / 6.0;
-    std::array::from_fn(|i| x[i] + (k1[i] + (k2[i] + k3[i]) * 2.0 + k4[i]) * sixth)
+/// `x + k2 (h/2)`, `x + k3 h`, in that order of operations. Generic over the
+/// number type ([`Real`]: one vehicle, or one per lane), the step `h` (s)
+/// shared. The field is a [`VectorField`] rather than a closure so that a
+/// lane kernel can have it inlined (a closure's body is compiled for the
+/// instruction set of the function that defines it).
+#[inline(always)]
+pub fn step_array<R: Real, const N: usize>(x: &[R; N], h: f64, f: &impl VectorField<R, N>) -> [R; N] {
+    let half = R::splat(0.5 * h);
+    let full = R::splat(h);
+    let k1 = f.at(x);
+    let k2 = f.at(&array(|i| x[i] + k1[i] * half));
+    let k3 = f.at(&array(|i| x[i] + k2[i] * half));
+    let k4 = f.at(&array(|i| x[i] + k3[i] * full));
+    let sixth = R::splat(h / 6.0);
+    let two = R::splat(2.0);
+    array(|i| x[i] + (k1[i] + (k2[i] + k3[i]) * two + k4[i]) * sixth)
 }
 
 /// Splits an interval of `dt` (s) into `n = ceil(dt / h_max)` equal substeps
@@ -89,7 +117,7 @@ mod tests {
         let k3 = f(&[x[0] + k2[0] * half, x[1] + k2[1] * half, x[2] + k2[2] * half]);
         let k4 = f(&[x[0] + k3[0] * h, x[1] + k3[1] * h, x[2] + k3[2] * h]);
         let by_hand: [f64; 3] = std::array::from_fn(|i| x[i] + (k1[i] + (k2[i] + k3[i]) * 2.0 + k4[i]) * (h / 6.0));
-        assert_eq!(step_array(&x, h, f), by_hand);
+        assert_eq!(step_array(&x, h, &FnField(f)), by_hand);
         assert_eq!(by_vector.data.0[0], by_hand);
     }
 

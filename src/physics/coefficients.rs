@@ -13,41 +13,43 @@ use super::added_mass::AddedMass;
 use super::balance::StaticBalance;
 use super::generalized_mass::BlockInverse;
 use super::rotors::HexagonEfforts;
+use crate::numerics::lanes::Lanes;
 use crate::params::VehicleParams;
 
-/// The derivative's constants (SI units).
+/// The derivative's constants (SI units), for one vehicle (`R = f64`) or
+/// one vehicle per lane ([`Lanes`]).
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
-pub struct DerivativeCoefficients {
+pub struct DerivativeCoefficients<R = f64> {
     /// Rotor speed coefficient `k_omega` (4).
-    pub k_omega: f64,
+    pub k_omega: R,
     /// Command bound `wbar_max` (4), rad/s.
-    pub omega_max_rad_s: f64,
+    pub omega_max_rad_s: R,
     /// Inverse rotor time constant `1 / tau_omega` (4), 1/s.
-    pub inverse_tau_omega_per_s: f64,
+    pub inverse_tau_omega_per_s: R,
     /// Thrust and torques (2)-(3), (6) of the rotor speeds.
-    pub efforts: HexagonEfforts,
+    pub efforts: HexagonEfforts<R>,
     /// Rotor inertia `J_r`, kg m^2.
-    pub rotor_inertia_kg_m2: f64,
+    pub rotor_inertia_kg_m2: R,
     /// Principal inertia `J` (diagonal), kg m^2.
-    pub inertia_kg_m2: [f64; 3],
+    pub inertia_kg_m2: [R; 3],
     /// `F_b - m g`, N: lift minus weight, along `z_G`.
-    pub net_lift_n: f64,
+    pub net_lift_n: R,
     /// `d F_b`, N m: the restoring torque (9) per unit of `e3 x D e3`.
-    pub restoring_n_m: f64,
+    pub restoring_n_m: R,
     /// Diagonal of `M11`, kg.
-    pub m11: [f64; 3],
+    pub m11: [R; 3],
     /// `M12[0,1]` and `M12[1,0]`, kg m.
-    pub m12_01: f64,
+    pub m12_01: R,
     /// See `m12_01`.
-    pub m12_10: f64,
+    pub m12_10: R,
     /// `M21[0,1]` and `M21[1,0]`, kg m.
-    pub m21_01: f64,
+    pub m21_01: R,
     /// See `m21_01`.
-    pub m21_10: f64,
+    pub m21_10: R,
     /// `M22[0,0]` and `M22[1,1]`, kg m^2 (`M22[2,2]` is 0).
-    pub m22: [f64; 2],
+    pub m22: [R; 2],
     /// The block-sparse inverse of the generalized mass.
-    pub inverse: BlockInverse,
+    pub inverse: BlockInverse<R>,
 }
 
 impl DerivativeCoefficients {
@@ -75,6 +77,41 @@ impl DerivativeCoefficients {
             m21_10: added_mass.m21[(1, 0)],
             m22: [added_mass.m22[(0, 0)], added_mass.m22[(1, 1)]],
             inverse,
+        }
+    }
+}
+
+impl<const W: usize> DerivativeCoefficients<Lanes<W>> {
+    /// One vehicle's constants per lane.
+    pub fn gather(per_lane: &[DerivativeCoefficients; W]) -> Self {
+        let lanes = |get: fn(&DerivativeCoefficients) -> f64| Lanes::from_fn(|i| get(&per_lane[i]));
+        let efforts = |get: fn(&HexagonEfforts) -> f64| Lanes::from_fn(|i| get(&per_lane[i].efforts));
+        Self {
+            k_omega: lanes(|k| k.k_omega),
+            omega_max_rad_s: lanes(|k| k.omega_max_rad_s),
+            inverse_tau_omega_per_s: lanes(|k| k.inverse_tau_omega_per_s),
+            efforts: HexagonEfforts {
+                thrust: efforts(|e| e.thrust),
+                half_arm: efforts(|e| e.half_arm),
+                arm: efforts(|e| e.arm),
+                pitch_arm: efforts(|e| e.pitch_arm),
+                yaw: efforts(|e| e.yaw),
+            },
+            rotor_inertia_kg_m2: lanes(|k| k.rotor_inertia_kg_m2),
+            inertia_kg_m2: [
+                lanes(|k| k.inertia_kg_m2[0]),
+                lanes(|k| k.inertia_kg_m2[1]),
+                lanes(|k| k.inertia_kg_m2[2]),
+            ],
+            net_lift_n: lanes(|k| k.net_lift_n),
+            restoring_n_m: lanes(|k| k.restoring_n_m),
+            m11: [lanes(|k| k.m11[0]), lanes(|k| k.m11[1]), lanes(|k| k.m11[2])],
+            m12_01: lanes(|k| k.m12_01),
+            m12_10: lanes(|k| k.m12_10),
+            m21_01: lanes(|k| k.m21_01),
+            m21_10: lanes(|k| k.m21_10),
+            m22: [lanes(|k| k.m22[0]), lanes(|k| k.m22[1])],
+            inverse: BlockInverse::gather(&per_lane.each_ref().map(|k| k.inverse)),
         }
     }
 }

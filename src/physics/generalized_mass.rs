@@ -14,6 +14,7 @@
 //! of the dense inverse and refuses one whose other entries are not exactly
 //! zero, so the fast product is the dense product with its zero terms left out.
 
+use crate::numerics::lanes::{Lanes, Real};
 use nalgebra::Matrix6;
 
 /// Index pairs `(row, column)` of the entries the block-sparse inverse keeps,
@@ -34,15 +35,15 @@ pub const NONZERO_PATTERN: [(usize, usize); 10] = [
 /// `M^-1` as two coupled 2x2 blocks and two scalars (SI units: 1/kg, 1/(kg m),
 /// 1/(kg m^2)).
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
-pub struct BlockInverse {
+pub struct BlockInverse<R = f64> {
     /// `[[(u,u), (u,q)], [(q,u), (q,q)]]`: surge velocity and pitch rate.
-    pub surge_pitch: [[f64; 2]; 2],
+    pub surge_pitch: [[R; 2]; 2],
     /// `[[(v,v), (v,p)], [(p,v), (p,p)]]`: sway velocity and roll rate.
-    pub sway_roll: [[f64; 2]; 2],
+    pub sway_roll: [[R; 2]; 2],
     /// `(w,w)`: heave.
-    pub heave: f64,
+    pub heave: R,
     /// `(r,r)`: yaw rate.
-    pub yaw: f64,
+    pub yaw: R,
 }
 
 impl BlockInverse {
@@ -60,12 +61,33 @@ impl BlockInverse {
             yaw: inverse[(5, 5)],
         })
     }
+}
 
+impl<const W: usize> BlockInverse<Lanes<W>> {
+    /// One vehicle's inverse per lane.
+    pub fn gather(per_lane: &[BlockInverse; W]) -> Self {
+        let entry = |get: fn(&BlockInverse) -> f64| Lanes::from_fn(|i| get(&per_lane[i]));
+        Self {
+            surge_pitch: [
+                [entry(|b| b.surge_pitch[0][0]), entry(|b| b.surge_pitch[0][1])],
+                [entry(|b| b.surge_pitch[1][0]), entry(|b| b.surge_pitch[1][1])],
+            ],
+            sway_roll: [
+                [entry(|b| b.sway_roll[0][0]), entry(|b| b.sway_roll[0][1])],
+                [entry(|b| b.sway_roll[1][0]), entry(|b| b.sway_roll[1][1])],
+            ],
+            heave: entry(|b| b.heave),
+            yaw: entry(|b| b.yaw),
+        }
+    }
+}
+
+impl<R: Real> BlockInverse<R> {
     /// `[a; alpha] = M^-1 [f; t]` for a body-frame force `f` (N) and torque `t`
     /// (N m): the acceleration (m/s^2) and the angular acceleration (rad/s^2).
     /// Each row adds its two terms in column order, as the dense product does.
-    #[inline]
-    pub fn apply(&self, f: &[f64; 3], t: &[f64; 3]) -> ([f64; 3], [f64; 3]) {
+    #[inline(always)]
+    pub fn apply(&self, f: &[R; 3], t: &[R; 3]) -> ([R; 3], [R; 3]) {
         let [[uu, uq], [qu, qq]] = self.surge_pitch;
         let [[vv, vp], [pv, pp]] = self.sway_roll;
         (

@@ -20,12 +20,15 @@
 //! checks the result against the original ground-frame equations.
 //!
 //! # The hot path
-//! [`Plant::derivative`] is written as plain `f64` arithmetic on arrays, every
-//! sum in a fixed left-to-right order, without any transcendental function or
-//! square root and with one division (`2/|q|^2`), so that a lane-wise (SIMD)
-//! copy of it gives the same bits. What is constant over a
-//! step is prepared once per [`Plant::advance`] ([`HeldInput`]), not once per
-//! evaluation.
+//! [`derivative_with`] is written once, over the number type
+//! [`crate::numerics::lanes::Real`]: `f64` for one vehicle
+//! ([`Plant::derivative_of`]) and [`crate::numerics::lanes::Lanes`] for
+//! one vehicle per SIMD lane ([`crate::sim::Ensemble`]). It is plain
+//! arithmetic on arrays, every sum in a fixed left-to-right order, without any
+//! transcendental function or square root and with one division
+//! (`2/|q|^2`), so both instantiations give the same bits. What is constant
+//! over a step is prepared once per [`Plant::advance`] ([`HeldInput`]), not
+//! once per evaluation.
 
 use super::added_mass::AddedMass;
 use super::atmosphere::Densities;
@@ -37,6 +40,8 @@ use crate::frames::{
     Euler123, attitude_matrix_from_quaternion, attitude_rows, quaternion_from_attitude_matrix,
     quaternion_rate_components,
 };
+use crate::numerics::lanes::{Real, array};
+use crate::numerics::rk4::{FnField, VectorField};
 use crate::params::{Ambient, ParamError, VehicleParams};
 use nalgebra::{Matrix3, Matrix4x6, Matrix6, Quaternion, SVector, UnitQuaternion, Vector3, Vector6};
 
@@ -158,14 +163,30 @@ impl PlantInput {
 /// held, with what is constant over the step added up once: the rotor speed
 /// each rotor settles to, `k_omega sigma(wbar)` of (4) (rad/s), the ground-frame
 /// force that does not depend on the state, and the disturbance torque.
+/// One vehicle (`R = f64`) or one per lane ([`Real`]).
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct HeldInput {
+pub struct HeldInput<R = f64> {
     /// `k_omega wbar_i` with `wbar_i` clamped to `[0, wbar_max]`, rad/s.
-    pub rotor_target_rad_s: [f64; 6],
+    pub rotor_target_rad_s: [R; 6],
     /// `F_d + (F_b - m g) e3` in `S_G`, N: disturbance, lift and weight.
-    pub external_force_g_n: [f64; 3],
+    pub external_force_g_n: [R; 3],
     /// `T_d` in `S_B`, N m.
-    pub disturbance_torque_b_n_m: [f64; 3],
+    pub disturbance_torque_b_n_m: [R; 3],
+}
+
+impl<R: Real> HeldInput<R> {
+    /// The input as it is held over a step: the clamp of (4) applied once to
+    /// the rotor speed commands `cmd` (rad/s), the lift and weight added to
+    /// the disturbance force `force_g_n` (N, `S_G`); `torque_b_n_m` is `T_d`.
+    #[inline(always)]
+    pub fn new(k: &DerivativeCoefficients<R>, cmd: &[R; 6], force_g_n: &[R; 3], torque_b_n_m: &[R; 3]) -> Self {
+        let zero = R::splat(0.0);
+        Self {
+            rotor_target_rad_s: array(|i| k.k_omega * cmd[i].clamp_to(zero, k.omega_max_rad_s)),
+            external_force_g_n: [force_g_n[0], force_g_n[1], force_g_n[2] + k.net_lift_n],
+            disturbance_torque_b_n_m: *torque_b_n_m,
+        }
+    }
 }
 
 /// The plant at given parameters and ambient, with everything that depends only
@@ -334,86 +355,20 @@ impl Plant {
 
     /// The input as it is held over a step: the clamp of (4) applied once.
     pub fn hold(&self, input: &PlantInput) -> HeldInput {
-        let k = &self.coefficients;
-        let cmd = &input.rotor_speed_cmd_rad_s;
-        HeldInput {
-            rotor_target_rad_s: std::array::from_fn(|i| k.k_omega * cmd[i].clamp(0.0, k.omega_max_rad_s)),
-            external_force_g_n: [
-                input.disturbance_force_g_n.x,
-                input.disturbance_force_g_n.y,
-                input.disturbance_force_g_n.z + k.net_lift_n,
-            ],
-            disturbance_torque_b_n_m: input.disturbance_torque_b_n_m.into(),
-        }
+        HeldInput::new(
+            &self.coefficients,
+            &input.rotor_speed_cmd_rad_s.data.0[0],
+            &input.disturbance_force_g_n.into(),
+            &input.disturbance_torque_b_n_m.into(),
+        )
     }
 
-    /// [`Plant::derivative`] on the state as an array (layout of [`PlantState`]).
-    ///
-    /// Each line is one equation of docs/model.md; sums run left to right as
-    /// written. The products with `M11`, `M12`, `M21`, `M22`, `J` and `M^-1`
-    /// keep only their structurally non-zero terms (see
-    /// [`super::coefficients`]), in the order a dense product adds them.
-    #[inline]
+    /// [`Plant::derivative`] on the state as an array (layout of [`PlantState`]):
+    /// [`derivative_with`] of this plant's coefficients. Kept out of line: one
+    /// call per RK4 stage is what the scalar loop runs fastest (callgrind).
+    #[inline(never)]
     pub fn derivative_of(&self, x: &[f64; STATE_DIM], u: &HeldInput) -> [f64; STATE_DIM] {
-        let k = &self.coefficients;
-        let d = attitude_rows(&[x[6], x[7], x[8], x[9]]);
-        let v_g = [x[3], x[4], x[5]];
-        let om = [x[10], x[11], x[12]];
-        let w: [f64; 6] = std::array::from_fn(|i| x[13 + i]);
-
-        // Rotors (4) and their efforts (2)-(3), (5)-(6).
-        let w_dot: [f64; 6] = std::array::from_fn(|i| (u.rotor_target_rad_s[i] - w[i]) * k.inverse_tau_omega_per_s);
-        let [thrust_n, t_c @ ..] = k.efforts.efforts(&w);
-        let rotor_momentum_z = k.rotor_inertia_kg_m2 * signed_sum_of(&w);
-        let rotor_reaction_z = -k.rotor_inertia_kg_m2 * signed_sum_of(&w_dot);
-
-        // Added-mass momenta and the parts of (20)-(21) free of accelerations.
-        let v_b = mat_vec(&d, &v_g);
-        let up_b = [d[0][2], d[1][2], d[2][2]]; // D e3
-        let p_lin = [
-            k.m11[0] * v_b[0] + k.m12_01 * om[1],
-            k.m11[1] * v_b[1] + k.m12_10 * om[0],
-            k.m11[2] * v_b[2],
-        ];
-        let p_ang = [
-            k.m21_01 * v_b[1] + k.m22[0] * om[0],
-            k.m21_10 * v_b[0] + k.m22[1] * om[1],
-            0.0,
-        ];
-        let transport = cross(&om, &v_b); // from dv_B/dt = D dv_G/dt - Omega x v_B
-
-        // Everything else in (13), rotated into S_B; lift, weight and F_d
-        // together, D (F_d + (F_b - m g) e3), since D e3 = up_b.
-        let external_b = mat_vec(&d, &u.external_force_g_n);
-        let om_x_p_lin = cross(&om, &p_lin);
-        let force_b = [
-            external_b[0] + k.m11[0] * transport[0] - om_x_p_lin[0],
-            external_b[1] + k.m11[1] * transport[1] - om_x_p_lin[1],
-            thrust_n + external_b[2] + k.m11[2] * transport[2] - om_x_p_lin[2],
-        ];
-        // Everything else in (17); the restoring torque (9) is d F_b e3 x D e3.
-        let j = &k.inertia_kg_m2;
-        let gyro = cross(&om, &[j[0] * om[0], j[1] * om[1], j[2] * om[2] + rotor_momentum_z]);
-        let v_x_p_lin = cross(&v_b, &p_lin);
-        let om_x_p_ang = cross(&om, &p_ang);
-        let t_d = &u.disturbance_torque_b_n_m;
-        let torque_b = [
-            -gyro[0] + t_c[0] + -up_b[1] * k.restoring_n_m + t_d[0] + k.m21_01 * transport[1]
-                - v_x_p_lin[0]
-                - om_x_p_ang[0],
-            -gyro[1] + t_c[1] + up_b[0] * k.restoring_n_m + t_d[1] + k.m21_10 * transport[0]
-                - v_x_p_lin[1]
-                - om_x_p_ang[1],
-            -gyro[2] + rotor_reaction_z + t_c[2] + t_d[2] - v_x_p_lin[2] - om_x_p_ang[2],
-        ];
-
-        let (a_b, om_dot) = k.inverse.apply(&force_b, &torque_b);
-        let a_g = mat_t_vec(&d, &a_b);
-        let q_dot = quaternion_rate_components(&[x[6], x[7], x[8], x[9]], &om);
-        [
-            v_g[0], v_g[1], v_g[2], a_g[0], a_g[1], a_g[2], q_dot[0], q_dot[1], q_dot[2], q_dot[3], om_dot[0],
-            om_dot[1], om_dot[2], w_dot[0], w_dot[1], w_dot[2], w_dot[3], w_dot[4], w_dot[5],
-        ]
+        derivative_with(&self.coefficients, x, u)
     }
 
     /// Advances `state` by `dt_s` under constant `input` with classic RK4 in
@@ -421,51 +376,156 @@ impl Plant {
     /// after each. `dt_s` may be any positive length.
     pub fn advance(&self, state: &PlantState, input: &PlantInput, dt_s: f64, h_max_s: f64) -> PlantState {
         let held = self.hold(input);
-        let (n, h) = crate::numerics::rk4::substeps(dt_s, h_max_s);
-        let mut x = self.rk4_step(&state.vector.data.0[0], h, &held);
-        for _ in 1..n {
-            x = self.rk4_step(&x, h, &held);
-        }
+        let x = advance_with(
+            &state.vector.data.0[0],
+            dt_s,
+            h_max_s,
+            &FnField(|v: &[f64; STATE_DIM]| self.derivative_of(v, &held)),
+        );
         PlantState {
             vector: SVector::from(x),
         }
     }
+}
 
-    /// One RK4 step of length `h_s` and the renormalisation of its quaternion.
-    #[inline]
-    fn rk4_step(&self, x: &[f64; STATE_DIM], h_s: f64, held: &HeldInput) -> [f64; STATE_DIM] {
-        let mut next = crate::numerics::rk4::step_array(x, h_s, |v| self.derivative_of(v, held));
-        normalize_quaternion(&mut next);
-        next
+/// The state derivative of (4), (10), (13), (17) with (20)-(21) solved as the
+/// generalized-mass system of the module documentation, for one vehicle
+/// (`R = f64`, [`Plant::derivative_of`]) or one per lane (the ensemble): the
+/// one implementation of both.
+///
+/// Each line is one equation of docs/model.md; sums run left to right as
+/// written. The products with `M11`, `M12`, `M21`, `M22`, `J` and `M^-1`
+/// keep only their structurally non-zero terms (see
+/// [`super::coefficients`]), in the order a dense product adds them.
+#[inline(always)]
+pub fn derivative_with<R: Real>(k: &DerivativeCoefficients<R>, x: &[R; STATE_DIM], u: &HeldInput<R>) -> [R; STATE_DIM] {
+    let d = attitude_rows(&[x[6], x[7], x[8], x[9]]);
+    let v_g = [x[3], x[4], x[5]];
+    let om = [x[10], x[11], x[12]];
+    let w: [R; 6] = array(|i| x[13 + i]);
+
+    // Rotors (4) and their efforts (2)-(3), (5)-(6).
+    let w_dot: [R; 6] = array(|i| (u.rotor_target_rad_s[i] - w[i]) * k.inverse_tau_omega_per_s);
+    let [thrust_n, t_c @ ..] = k.efforts.efforts(&w);
+    let rotor_momentum_z = k.rotor_inertia_kg_m2 * signed_sum_of(&w);
+    let rotor_reaction_z = -k.rotor_inertia_kg_m2 * signed_sum_of(&w_dot);
+
+    // Added-mass momenta and the parts of (20)-(21) free of accelerations.
+    let v_b = mat_vec(&d, &v_g);
+    let up_b = [d[0][2], d[1][2], d[2][2]]; // D e3
+    let p_lin = [
+        k.m11[0] * v_b[0] + k.m12_01 * om[1],
+        k.m11[1] * v_b[1] + k.m12_10 * om[0],
+        k.m11[2] * v_b[2],
+    ];
+    let p_ang = [
+        k.m21_01 * v_b[1] + k.m22[0] * om[0],
+        k.m21_10 * v_b[0] + k.m22[1] * om[1],
+        R::splat(0.0),
+    ];
+    let transport = cross(&om, &v_b); // from dv_B/dt = D dv_G/dt - Omega x v_B
+
+    // Everything else in (13), rotated into S_B; lift, weight and F_d
+    // together, D (F_d + (F_b - m g) e3), since D e3 = up_b.
+    let external_b = mat_vec(&d, &u.external_force_g_n);
+    let om_x_p_lin = cross(&om, &p_lin);
+    let force_b = [
+        external_b[0] + k.m11[0] * transport[0] - om_x_p_lin[0],
+        external_b[1] + k.m11[1] * transport[1] - om_x_p_lin[1],
+        thrust_n + external_b[2] + k.m11[2] * transport[2] - om_x_p_lin[2],
+    ];
+    // Everything else in (17); the restoring torque (9) is d F_b e3 x D e3.
+    let j = &k.inertia_kg_m2;
+    let gyro = cross(&om, &[j[0] * om[0], j[1] * om[1], j[2] * om[2] + rotor_momentum_z]);
+    let v_x_p_lin = cross(&v_b, &p_lin);
+    let om_x_p_ang = cross(&om, &p_ang);
+    let t_d = &u.disturbance_torque_b_n_m;
+    let torque_b = [
+        -gyro[0] + t_c[0] + -up_b[1] * k.restoring_n_m + t_d[0] + k.m21_01 * transport[1]
+            - v_x_p_lin[0]
+            - om_x_p_ang[0],
+        -gyro[1] + t_c[1] + up_b[0] * k.restoring_n_m + t_d[1] + k.m21_10 * transport[0] - v_x_p_lin[1] - om_x_p_ang[1],
+        -gyro[2] + rotor_reaction_z + t_c[2] + t_d[2] - v_x_p_lin[2] - om_x_p_ang[2],
+    ];
+
+    let (a_b, om_dot) = k.inverse.apply(&force_b, &torque_b);
+    let a_g = mat_t_vec(&d, &a_b);
+    let q_dot = quaternion_rate_components(&[x[6], x[7], x[8], x[9]], &om);
+    [
+        v_g[0], v_g[1], v_g[2], a_g[0], a_g[1], a_g[2], q_dot[0], q_dot[1], q_dot[2], q_dot[3], om_dot[0], om_dot[1],
+        om_dot[2], w_dot[0], w_dot[1], w_dot[2], w_dot[3], w_dot[4], w_dot[5],
+    ]
+}
+
+/// The derivative under a held input, as RK4 evaluates it: [`derivative_with`]
+/// always inlined (the lane kernel's path).
+pub struct HeldDerivative<'a, R> {
+    /// The vehicles' constants.
+    pub coefficients: &'a DerivativeCoefficients<R>,
+    /// The input held over the step.
+    pub input: &'a HeldInput<R>,
+}
+
+impl<R: Real> VectorField<R, STATE_DIM> for HeldDerivative<'_, R> {
+    #[inline(always)]
+    fn at(&self, x: &[R; STATE_DIM]) -> [R; STATE_DIM] {
+        derivative_with(self.coefficients, x, self.input)
     }
+}
+
+/// [`Plant::advance`] on arrays, for one vehicle or one per lane: `n =
+/// ceil(dt / h_max)` RK4 substeps of `dt_s / n` of `dx/dt = derivative(x)`
+/// (the held input inside it: [`HeldDerivative`] or, for the scalar loop,
+/// [`Plant::derivative_of`]), the quaternion renormalised after each.
+#[inline(always)]
+pub fn advance_with<R: Real>(
+    x: &[R; STATE_DIM],
+    dt_s: f64,
+    h_max_s: f64,
+    derivative: &impl VectorField<R, STATE_DIM>,
+) -> [R; STATE_DIM] {
+    let (n, h) = crate::numerics::rk4::substeps(dt_s, h_max_s);
+    let mut x = rk4_step(x, h, derivative);
+    for _ in 1..n {
+        x = rk4_step(&x, h, derivative);
+    }
+    x
+}
+
+/// One RK4 step of length `h_s` and the renormalisation of its quaternion.
+#[inline(always)]
+fn rk4_step<R: Real>(x: &[R; STATE_DIM], h_s: f64, derivative: &impl VectorField<R, STATE_DIM>) -> [R; STATE_DIM] {
+    let mut next = crate::numerics::rk4::step_array(x, h_s, derivative);
+    normalize_quaternion(&mut next);
+    next
 }
 
 /// Scales the quaternion of a state array back to unit length:
 /// `q / sqrt(q_x^2 + q_y^2 + q_z^2 + q_w^2)`, the sum left to right.
-#[inline]
-fn normalize_quaternion(x: &mut [f64; STATE_DIM]) {
+#[inline(always)]
+fn normalize_quaternion<R: Real>(x: &mut [R; STATE_DIM]) {
     let q = &mut x[6..10];
     let n = (q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]).sqrt();
     for c in q {
-        *c /= n;
+        *c = *c / n;
     }
 }
 
 /// `M v` for a row-major 3x3 `M`.
-#[inline]
-fn mat_vec(m: &[[f64; 3]; 3], v: &[f64; 3]) -> [f64; 3] {
-    std::array::from_fn(|i| m[i][0] * v[0] + m[i][1] * v[1] + m[i][2] * v[2])
+#[inline(always)]
+fn mat_vec<R: Real>(m: &[[R; 3]; 3], v: &[R; 3]) -> [R; 3] {
+    array(|i| m[i][0] * v[0] + m[i][1] * v[1] + m[i][2] * v[2])
 }
 
 /// `M^T v` for a row-major 3x3 `M`.
-#[inline]
-fn mat_t_vec(m: &[[f64; 3]; 3], v: &[f64; 3]) -> [f64; 3] {
-    std::array::from_fn(|i| m[0][i] * v[0] + m[1][i] * v[1] + m[2][i] * v[2])
+#[inline(always)]
+fn mat_t_vec<R: Real>(m: &[[R; 3]; 3], v: &[R; 3]) -> [R; 3] {
+    array(|i| m[0][i] * v[0] + m[1][i] * v[1] + m[2][i] * v[2])
 }
 
 /// `a x b`.
-#[inline]
-fn cross(a: &[f64; 3], b: &[f64; 3]) -> [f64; 3] {
+#[inline(always)]
+fn cross<R: Real>(a: &[R; 3], b: &[R; 3]) -> [R; 3] {
     [
         a[1] * b[2] - a[2] * b[1],
         a[2] * b[0] - a[0] * b[2],

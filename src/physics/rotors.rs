@@ -1,6 +1,7 @@
 //! Rotor dynamics (4) and the thrust/torque map (2)-(3), (5)-(6)
 //! [docs/model.md section 3].
 
+use crate::numerics::lanes::{Real, array};
 use nalgebra::{Matrix4x6, Vector6};
 
 /// Number of rotors.
@@ -47,17 +48,17 @@ pub fn effort_matrix(arm_length_m: f64, k_m: f64) -> Matrix4x6<f64> {
 /// 20 sums of `F f`. [`HexagonEfforts::new`] reads the four lever arms out of
 /// `F` and refuses a matrix that does not have this pattern.
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
-pub struct HexagonEfforts {
+pub struct HexagonEfforts<R = f64> {
     /// `k_f`, N s^2.
-    pub thrust: f64,
+    pub thrust: R,
     /// `k_f l / 2`, N m s^2.
-    pub half_arm: f64,
+    pub half_arm: R,
     /// `k_f l`, N m s^2.
-    pub arm: f64,
+    pub arm: R,
     /// `k_f l sqrt(3) / 2`, N m s^2.
-    pub pitch_arm: f64,
+    pub pitch_arm: R,
     /// `k_f k = k_tau`, N m s^2.
-    pub yaw: f64,
+    pub yaw: R,
 }
 
 impl HexagonEfforts {
@@ -81,10 +82,23 @@ impl HexagonEfforts {
         })
     }
 
+    /// The same efforts in every lane.
+    pub fn splat<R: Real>(&self) -> HexagonEfforts<R> {
+        HexagonEfforts {
+            thrust: R::splat(self.thrust),
+            half_arm: R::splat(self.half_arm),
+            arm: R::splat(self.arm),
+            pitch_arm: R::splat(self.pitch_arm),
+            yaw: R::splat(self.yaw),
+        }
+    }
+}
+
+impl<R: Real> HexagonEfforts<R> {
     /// `[F_c, T_x, T_y, T_z]` (N, N m) at rotor speeds `w` (rad/s).
-    #[inline]
-    pub fn efforts(&self, w: &[f64; ROTOR_COUNT]) -> [f64; 4] {
-        let u: [f64; ROTOR_COUNT] = std::array::from_fn(|i| w[i] * w[i]);
+    #[inline(always)]
+    pub fn efforts(&self, w: &[R; ROTOR_COUNT]) -> [R; 4] {
+        let u: [R; ROTOR_COUNT] = array(|i| w[i] * w[i]);
         let front = u[0] + u[1];
         let rear = u[3] + u[4];
         let odd = u[0] + u[2] + u[4];
@@ -104,9 +118,10 @@ pub fn signed_sum(x: &Vector6<f64>) -> f64 {
     signed_sum_of(&x.data.0[0])
 }
 
-/// [`signed_sum`] of an array: `-x_1 + x_2 - x_3 + x_4 - x_5 + x_6`, left to right.
-#[inline]
-pub fn signed_sum_of(x: &[f64; ROTOR_COUNT]) -> f64 {
+/// [`signed_sum`] of an array: `-x_1 + x_2 - x_3 + x_4 - x_5 + x_6`, left to right
+/// (one vehicle or one per lane).
+#[inline(always)]
+pub fn signed_sum_of<R: Real>(x: &[R; ROTOR_COUNT]) -> R {
     -x[0] + x[1] - x[2] + x[3] - x[4] + x[5]
 }
 

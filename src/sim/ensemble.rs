@@ -1,0 +1,565 @@
+//! N vehicles flown in lockstep, one per SIMD lane, the lane groups spread over
+//! threads: the closed loop of [`super::ClosedLoop`] for a batch of ambient
+//! conditions (docs/model.md section 7, Timing; section 2 for `T`, `p`).
+//!
+//! # The same trajectory as the scalar loop, bit for bit
+//! The vehicles share everything but `(T, p)`: the parameters, the
+//! controller (whose design model is its own nominal ambient), the mission and
+//! so the reference, the sample grid and the RK4 substeps. What differs per
+//! vehicle is in [`DerivativeCoefficients`], the state and the held command.
+//! Each group of [`LANES`] vehicles runs the very code of the scalar loop,
+//! instantiated with [`Lanes`] instead of `f64`: [`crate::physics::plant::derivative_with`],
+//! [`advance_with`], [`HeldInput::new`], [`Controller::evaluate_with`] (see
+//! [`crate::numerics::lanes`] for why every lane then gets the scalar bits).
+//! The clock logic is [`SampleGrid`], as in [`crate::control::SampledController`],
+//! and the segment logic below is that of `ClosedLoop::advance_to`.
+//!
+//! # A vehicle that diverges
+//! After every segment between samples each lane's new state is checked: a
+//! lane whose state is no longer finite keeps its last finite state and its
+//! last held command, is marked [`VehicleStatus::Diverged`] and stays so
+//! (its lane is still computed, from the kept state, and thrown away). No
+//! operation mixes lanes, so the others fly on with unchanged bits.
+//!
+//! # Instruction sets
+//! The lane kernel is compiled three times, for baseline x86-64 (SSE2), AVX2
+//! with FMA and AVX-512 (F, DQ, VL), and [`InstructionSet::detected`] picks the
+//! widest the processor has at run time; any supported one can be forced
+//! ([`Ensemble::set_instruction_set`]). Rust does not fuse `a b + c` on its
+//! own, so enabling FMA changes no result. On other architectures there is
+//! only the portable kernel.
+
+use crate::control::{
+    Controller, ControllerOutput, ControllerOutputOf, MeasurementOf, Reference, SampleGrid, Timeline,
+};
+use crate::frames::{Euler123, attitude_rows};
+use crate::numerics::is_close;
+use crate::numerics::lanes::{Lanes, Real, array};
+use crate::params::{Ambient, ParamError, check_positive};
+use crate::physics::coefficients::DerivativeCoefficients;
+use crate::physics::plant::{HeldDerivative, advance_with};
+use crate::physics::{HeldInput, Plant, PlantState, STATE_DIM};
+use crate::sim::{ClosedLoopConfig, History, Sample, SimError};
+use nalgebra::{SVector, Vector3, Vector6};
+
+/// Vehicles per lane group: one AVX-512 register of `f64` (two AVX2 ones).
+pub const LANES: usize = 8;
+
+/// The lane type of the ensemble.
+type L = Lanes<LANES>;
+
+/// The instruction set a lane kernel is compiled for.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash)]
+pub enum InstructionSet {
+    /// Baseline of the target (x86-64: SSE2).
+    Baseline,
+    /// AVX2 and FMA (4 `f64` per register).
+    Avx2,
+    /// AVX-512 F, DQ and VL (8 `f64` per register).
+    Avx512,
+}
+
+impl InstructionSet {
+    /// Every instruction set, narrowest first.
+    pub const ALL: [InstructionSet; 3] = [Self::Baseline, Self::Avx2, Self::Avx512];
+
+    /// True if this processor can run the kernel compiled for `self`.
+    pub fn is_supported(self) -> bool {
+        match self {
+            Self::Baseline => true,
+            #[cfg(target_arch = "x86_64")]
+            Self::Avx2 => is_x86_feature_detected!("avx2") && is_x86_feature_detected!("fma"),
+            #[cfg(target_arch = "x86_64")]
+            Self::Avx512 => {
+                is_x86_feature_detected!("avx512f")
+                    && is_x86_feature_detected!("avx512dq")
+                    && is_x86_feature_detected!("avx512vl")
+            }
+            #[cfg(not(target_arch = "x86_64"))]
+            _ => false,
+        }
+    }
+
+    /// The widest supported instruction set.
+    pub fn detected() -> Self {
+        Self::ALL
+            .into_iter()
+            .rev()
+            .find(|isa| isa.is_supported())
+            .unwrap_or(Self::Baseline)
+    }
+
+    /// Every supported instruction set, narrowest first.
+    pub fn supported() -> Vec<Self> {
+        Self::ALL.into_iter().filter(|isa| isa.is_supported()).collect()
+    }
+
+    /// A short name: `baseline`, `avx2`, `avx512`.
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::Baseline => "baseline",
+            Self::Avx2 => "avx2",
+            Self::Avx512 => "avx512",
+        }
+    }
+}
+
+/// Whether a vehicle still flies.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum VehicleStatus {
+    /// The state is finite and advancing.
+    Flying,
+    /// The state stopped being finite after this time (s); the vehicle keeps
+    /// the state it had then.
+    Diverged {
+        /// Time of the last finite state, s.
+        time_s: f64,
+    },
+}
+
+/// What every vehicle shares and what does not change while advancing.
+#[derive(Debug, Clone)]
+struct Shared {
+    controller: Controller,
+    timeline: Timeline,
+    h_s: f64,
+    start_time_s: f64,
+}
+
+/// The shared clock: time, sample grid, the reference of the held sample.
+#[derive(Debug, Clone, Copy)]
+struct Clock {
+    time_s: f64,
+    grid: SampleGrid,
+    reference: Reference,
+}
+
+/// [`LANES`] vehicles: their constants, states and controller memory.
+#[derive(Debug, Clone)]
+struct LaneGroup {
+    coefficients: DerivativeCoefficients<L>,
+    state: [L; STATE_DIM],
+    held: ControllerOutputOf<L>,
+    previous_cmd_rad_s: [L; 6],
+    /// NaN while flying, else the time of the last finite state, s.
+    diverged_at_s: [f64; LANES],
+}
+
+impl LaneGroup {
+    /// Lane `lane`'s state.
+    fn state_of(&self, lane: usize) -> PlantState {
+        PlantState {
+            vector: SVector::from(self.state.map(|x| x.lane(lane))),
+        }
+    }
+
+    /// The finite-state check, the keep of a diverged lane's last state, and
+    /// the new state of the others.
+    #[inline(always)]
+    fn accept(&mut self, new_state: &[L; STATE_DIM], time_s: f64) {
+        let mut take = [false; LANES];
+        for (lane, take) in take.iter_mut().enumerate() {
+            let finite = new_state.iter().all(|x| x.lane(lane).is_finite());
+            if self.diverged_at_s[lane].is_nan() {
+                if finite {
+                    *take = true;
+                } else {
+                    self.diverged_at_s[lane] = time_s;
+                }
+            }
+        }
+        for (old, new) in self.state.iter_mut().zip(new_state) {
+            *old = select(&take, new, old);
+        }
+    }
+
+    /// Holds `output` in the lanes that fly.
+    #[inline(always)]
+    fn commit(&mut self, output: &ControllerOutputOf<L>) {
+        let flying = self.diverged_at_s.map(f64::is_nan);
+        let pick = |new: &L, old: &L| select(&flying, new, old);
+        let held = &mut self.held;
+        held.rotor_speed_cmd_rad_s = array(|i| pick(&output.rotor_speed_cmd_rad_s[i], &held.rotor_speed_cmd_rad_s[i]));
+        held.force_cmd_g_n = array(|i| pick(&output.force_cmd_g_n[i], &held.force_cmd_g_n[i]));
+        held.force_magnitude_cmd_n = pick(&output.force_magnitude_cmd_n, &held.force_magnitude_cmd_n);
+        held.torque_cmd_b_n_m = array(|i| pick(&output.torque_cmd_b_n_m[i], &held.torque_cmd_b_n_m[i]));
+        held.attitude_cmd_rad = array(|i| pick(&output.attitude_cmd_rad[i], &held.attitude_cmd_rad[i]));
+        self.previous_cmd_rad_s = held.rotor_speed_cmd_rad_s;
+    }
+}
+
+/// `new` in the lanes where `take`, `old` elsewhere.
+#[inline(always)]
+fn select(take: &[bool; LANES], new: &L, old: &L) -> L {
+    Lanes::from_fn(|i| if take[i] { new.lane(i) } else { old.lane(i) })
+}
+
+/// N closed loops at N ambient conditions, advanced together.
+#[derive(Debug, Clone)]
+pub struct Ensemble {
+    shared: Shared,
+    clock: Clock,
+    groups: Vec<LaneGroup>,
+    ambients: Vec<Ambient>,
+    lift_n: Vec<f64>,
+    instruction_set: InstructionSet,
+    threads: usize,
+}
+
+impl Ensemble {
+    /// One vehicle per ambient, each placed as [`super::ClosedLoop::new`]
+    /// places it (at the mission's start, at rest, level, rotors at its own
+    /// hover speed), the clock at 0. Refuses an empty list and any ambient or
+    /// configuration that `ClosedLoop::new` refuses (the error names the
+    /// vehicle).
+    pub fn new(config: &ClosedLoopConfig, ambients: &[Ambient]) -> Result<Self, ParamError> {
+        if ambients.is_empty() {
+            return Err(ParamError::new("N", 0.0, "an ensemble needs at least one vehicle"));
+        }
+        check_positive("controller_period_s", config.controller_period_s)?;
+        check_positive("integration_step_s", config.integration_step_s)?;
+        config.mission.validate()?;
+        let plants = ambients
+            .iter()
+            .enumerate()
+            .map(|(i, ambient)| {
+                let plant = Plant::new(config.vehicle.clone(), *ambient)
+                    .and_then(|p| p.balance().require_hover(config.vehicle.omega_max_rad_s).map(|_| p));
+                plant.map_err(|e| ParamError::new(format!("vehicle[{i}].{}", e.name), e.value, e.reason))
+            })
+            .collect::<Result<Vec<_>, _>>()?;
+        let controller = Controller::new(config.controller.clone())?;
+        let mission = &config.mission;
+        let reference = mission.reference(0.0);
+        let hover = controller.hover_output(reference.heading_rad);
+        let groups = plants
+            .chunks(LANES)
+            .map(|chunk| {
+                // Padding lanes fly a copy of the chunk's last vehicle.
+                let plant = |lane: usize| &chunk[lane.min(chunk.len() - 1)];
+                let coefficients = DerivativeCoefficients::gather(&std::array::from_fn(|l| *plant(l).coefficients()));
+                let at_rest: [PlantState; LANES] = std::array::from_fn(|l| {
+                    PlantState::at_rest(
+                        Vector3::from(mission.start_m),
+                        mission.start_heading_rad,
+                        plant(l).hover_rotor_speed_rad_s(),
+                    )
+                });
+                LaneGroup {
+                    coefficients,
+                    state: std::array::from_fn(|i| Lanes::from_fn(|l| at_rest[l].vector[i])),
+                    held: splat_output(&hover),
+                    previous_cmd_rad_s: controller.previous_rotor_cmd_rad_s().data.0[0].map(L::splat),
+                    diverged_at_s: [f64::NAN; LANES],
+                }
+            })
+            .collect();
+        let mut ensemble = Self {
+            shared: Shared {
+                controller,
+                timeline: Timeline::new(mission),
+                h_s: config.integration_step_s,
+                start_time_s: 0.0,
+            },
+            clock: Clock {
+                time_s: 0.0,
+                grid: SampleGrid::new(config.controller_period_s, 0.0),
+                reference,
+            },
+            groups,
+            ambients: ambients.to_vec(),
+            lift_n: plants.iter().map(Plant::lift_n).collect(),
+            instruction_set: InstructionSet::detected(),
+            threads: std::thread::available_parallelism().map_or(1, |n| n.get()),
+        };
+        // The first sample, at t = 0, as ClosedLoop::new takes it.
+        let start = ensemble.clock;
+        for group in &mut ensemble.groups {
+            let mut clock = start;
+            sample_if_due(group, &ensemble.shared, &mut clock);
+            ensemble.clock = clock;
+        }
+        Ok(ensemble)
+    }
+
+    /// Number of vehicles N.
+    pub fn len(&self) -> usize {
+        self.ambients.len()
+    }
+    /// Never true: an ensemble has at least one vehicle.
+    pub fn is_empty(&self) -> bool {
+        self.ambients.is_empty()
+    }
+    /// Current time, s (shared by all vehicles).
+    pub fn time_s(&self) -> f64 {
+        self.clock.time_s
+    }
+    /// The ambient of each vehicle.
+    pub fn ambients(&self) -> &[Ambient] {
+        &self.ambients
+    }
+    /// The reference of the last controller sample (shared).
+    pub fn reference(&self) -> &Reference {
+        &self.clock.reference
+    }
+    /// The instruction set the lane kernel runs with.
+    pub fn instruction_set(&self) -> InstructionSet {
+        self.instruction_set
+    }
+    /// Runs the lane kernel compiled for `isa`; refuses one the processor lacks.
+    pub fn set_instruction_set(&mut self, isa: InstructionSet) -> Result<(), String> {
+        if !isa.is_supported() {
+            return Err(format!("this processor cannot run the {} kernel", isa.name()));
+        }
+        self.instruction_set = isa;
+        Ok(())
+    }
+    /// Threads the lane groups are spread over (at most one per group).
+    pub fn threads(&self) -> usize {
+        self.threads
+    }
+    /// Spreads the lane groups over `threads` (>= 1) threads.
+    pub fn set_threads(&mut self, threads: usize) {
+        self.threads = threads.max(1);
+    }
+
+    fn lane(&self, vehicle: usize) -> (&LaneGroup, usize) {
+        (&self.groups[vehicle / LANES], vehicle % LANES)
+    }
+
+    /// Vehicle `i`'s plant state. Panics if `i >= N`.
+    pub fn state(&self, vehicle: usize) -> PlantState {
+        let (group, lane) = self.lane(vehicle);
+        group.state_of(lane)
+    }
+
+    /// Vehicle `i`'s held controller output. Panics if `i >= N`.
+    pub fn held_output(&self, vehicle: usize) -> ControllerOutput {
+        let (group, lane) = self.lane(vehicle);
+        let h = &group.held;
+        let at = |x: &L| x.lane(lane);
+        let [phi, theta, psi] = h.attitude_cmd_rad.each_ref().map(at);
+        ControllerOutput {
+            rotor_speed_cmd_rad_s: Vector6::from(h.rotor_speed_cmd_rad_s.each_ref().map(at)),
+            force_cmd_g_n: Vector3::from(h.force_cmd_g_n.each_ref().map(at)),
+            force_magnitude_cmd_n: at(&h.force_magnitude_cmd_n),
+            torque_cmd_b_n_m: Vector3::from(h.torque_cmd_b_n_m.each_ref().map(at)),
+            attitude_cmd: Euler123 { phi, theta, psi },
+        }
+    }
+
+    /// Vehicle `i`'s status. Panics if `i >= N`.
+    pub fn status(&self, vehicle: usize) -> VehicleStatus {
+        let (group, lane) = self.lane(vehicle);
+        let t = group.diverged_at_s[lane];
+        if t.is_nan() {
+            VehicleStatus::Flying
+        } else {
+            VehicleStatus::Diverged { time_s: t }
+        }
+    }
+
+    /// Vehicle `i`'s lift `F_b` (7), N. Panics if `i >= N`.
+    pub fn lift_n(&self, vehicle: usize) -> f64 {
+        self.lift_n[vehicle]
+    }
+
+    /// Replaces vehicle `i`'s plant state (a saved state restored, or a test
+    /// forcing a divergence). Panics if `i >= N`.
+    pub fn set_state(&mut self, vehicle: usize, state: &PlantState) {
+        let group = &mut self.groups[vehicle / LANES];
+        let lane = vehicle % LANES;
+        for (x, value) in group.state.iter_mut().zip(state.vector.iter()) {
+            x.0[lane] = *value;
+        }
+    }
+
+    /// Vehicle `i` now, as [`super::ClosedLoop::sample`] records it.
+    pub fn sample(&self, vehicle: usize) -> Sample {
+        let s = self.state(vehicle);
+        let held = self.held_output(vehicle);
+        Sample {
+            time_s: self.clock.time_s,
+            position_m: s.position(),
+            velocity_m_s: s.velocity(),
+            euler: s.euler(),
+            body_rate_rad_s: s.body_rate(),
+            rotor_speed_rad_s: s.rotor_speeds(),
+            rotor_speed_cmd_rad_s: held.rotor_speed_cmd_rad_s,
+            force_cmd_g_n: held.force_cmd_g_n,
+            force_magnitude_cmd_n: held.force_magnitude_cmd_n,
+            torque_cmd_b_n_m: held.torque_cmd_b_n_m,
+            reference_m: self.clock.reference.position_m,
+            lift_n: self.lift_n[vehicle],
+        }
+    }
+
+    /// Runs `config` at each ambient from 0 to `duration_s`, recording every
+    /// vehicle every `output_interval_s` (the first sample at t = 0), as
+    /// [`super::ClosedLoop::simulate`] records one. A vehicle that diverges is
+    /// no error: its record holds its last finite state from then on (see
+    /// [`Ensemble::status`] for when).
+    pub fn simulate(
+        config: &ClosedLoopConfig,
+        ambients: &[Ambient],
+        duration_s: f64,
+        output_interval_s: f64,
+    ) -> Result<Vec<History>, SimError> {
+        check_positive("output_interval_s", output_interval_s)?;
+        check_positive("duration_s", duration_s)?;
+        let mut ensemble = Ensemble::new(config, ambients)?;
+        let n = (duration_s / output_interval_s * (1.0 - 1e-12)).ceil() as usize;
+        let mut histories = vec![
+            History {
+                samples: Vec::with_capacity(n + 1)
+            };
+            ensemble.len()
+        ];
+        let record = |e: &Ensemble, histories: &mut [History]| {
+            for (i, h) in histories.iter_mut().enumerate() {
+                h.samples.push(e.sample(i));
+            }
+        };
+        record(&ensemble, &mut histories);
+        for i in 1..=n {
+            ensemble.advance_to((i as f64 * output_interval_s).min(duration_s))?;
+            record(&ensemble, &mut histories);
+        }
+        Ok(histories)
+    }
+
+    /// Advances every vehicle to `t_end_s` (>= now), with the rules of
+    /// [`super::ClosedLoop::advance_to`] for the end time. A vehicle that
+    /// diverges stops (see the module documentation); that is no error.
+    pub fn advance_to(&mut self, t_end_s: f64) -> Result<(), SimError> {
+        let t_end_s = self.clock.grid.grid_instant_near(t_end_s).unwrap_or(t_end_s);
+        if t_end_s < self.clock.time_s && is_close(t_end_s, self.clock.time_s) {
+            return Ok(());
+        }
+        if !t_end_s.is_finite() || t_end_s < self.clock.time_s {
+            return Err(SimError::BadTime {
+                requested_s: t_end_s,
+                current_s: self.clock.time_s,
+            });
+        }
+        let (shared, start, isa) = (&self.shared, self.clock, self.instruction_set);
+        let per_thread = self.groups.len().div_ceil(self.threads);
+        let mut chunks = self.groups.chunks_mut(per_thread);
+        let first = chunks.next().expect("an ensemble has a lane group");
+        self.clock = std::thread::scope(|scope| {
+            for chunk in chunks {
+                scope.spawn(move || run_chunk(isa, chunk, shared, start, t_end_s));
+            }
+            run_chunk(isa, first, shared, start, t_end_s)
+        });
+        Ok(())
+    }
+}
+
+/// The controller output that every lane holds.
+fn splat_output(out: &ControllerOutput) -> ControllerOutputOf<L> {
+    ControllerOutputOf {
+        rotor_speed_cmd_rad_s: out.rotor_speed_cmd_rad_s.data.0[0].map(L::splat),
+        force_cmd_g_n: out.force_cmd_g_n.data.0[0].map(L::splat),
+        force_magnitude_cmd_n: L::splat(out.force_magnitude_cmd_n),
+        torque_cmd_b_n_m: out.torque_cmd_b_n_m.data.0[0].map(L::splat),
+        attitude_cmd_rad: out.attitude_cmd.to_array().map(L::splat),
+    }
+}
+
+/// Advances `groups` from `start` to `t_end_s` with the kernel compiled for
+/// `isa` (which the caller checked is supported); returns the clock at the end.
+#[allow(unsafe_code)] // calling a `target_feature` function: the one unsafe step of the dispatch
+fn run_chunk(isa: InstructionSet, groups: &mut [LaneGroup], shared: &Shared, start: Clock, t_end_s: f64) -> Clock {
+    match isa {
+        #[cfg(target_arch = "x86_64")]
+        // SAFETY: `Ensemble::set_instruction_set` and `InstructionSet::detected`
+        // only select an instruction set that `is_supported` found.
+        InstructionSet::Avx512 => unsafe { run_chunk_avx512(groups, shared, start, t_end_s) },
+        #[cfg(target_arch = "x86_64")]
+        // SAFETY: as above.
+        InstructionSet::Avx2 => unsafe { run_chunk_avx2(groups, shared, start, t_end_s) },
+        _ => run_chunk_portable(groups, shared, start, t_end_s),
+    }
+}
+
+/// The kernel for AVX-512 F/DQ/VL.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx512f,avx512dq,avx512vl,avx2,fma")]
+fn run_chunk_avx512(groups: &mut [LaneGroup], shared: &Shared, start: Clock, t_end_s: f64) -> Clock {
+    integrate_chunk(groups, shared, start, t_end_s)
+}
+
+/// The kernel for AVX2 with FMA.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+fn run_chunk_avx2(groups: &mut [LaneGroup], shared: &Shared, start: Clock, t_end_s: f64) -> Clock {
+    integrate_chunk(groups, shared, start, t_end_s)
+}
+
+/// The kernel for the target's baseline.
+fn run_chunk_portable(groups: &mut [LaneGroup], shared: &Shared, start: Clock, t_end_s: f64) -> Clock {
+    integrate_chunk(groups, shared, start, t_end_s)
+}
+
+/// Each group from `start` to `t_end_s`; all of them end on the same clock.
+#[inline(always)]
+fn integrate_chunk(groups: &mut [LaneGroup], shared: &Shared, start: Clock, t_end_s: f64) -> Clock {
+    let mut clock = start;
+    for group in groups {
+        clock = start;
+        integrate_group(group, shared, &mut clock, t_end_s);
+    }
+    clock
+}
+
+/// `ClosedLoop::integrate_to` for a lane group: segments between samples,
+/// each advanced with RK4 under the held commands, then the sample if due.
+#[inline(always)]
+fn integrate_group(group: &mut LaneGroup, shared: &Shared, clock: &mut Clock, t_end_s: f64) {
+    let no_disturbance = [L::splat(0.0); 3];
+    while clock.time_s < t_end_s {
+        let next = clock.grid.next_sample_time_s();
+        let segment_end = if next < t_end_s && !is_close(next, t_end_s) {
+            next
+        } else {
+            t_end_s
+        };
+        let held = HeldInput::new(
+            &group.coefficients,
+            &group.held.rotor_speed_cmd_rad_s,
+            &no_disturbance,
+            &no_disturbance,
+        );
+        let derivative = HeldDerivative {
+            coefficients: &group.coefficients,
+            input: &held,
+        };
+        let new_state = advance_with(&group.state, segment_end - clock.time_s, shared.h_s, &derivative);
+        group.accept(&new_state, clock.time_s);
+        clock.time_s = segment_end;
+        sample_if_due(group, shared, clock);
+    }
+}
+
+/// `ClosedLoop::sample_if_due` for a lane group.
+#[inline(always)]
+fn sample_if_due(group: &mut LaneGroup, shared: &Shared, clock: &mut Clock) {
+    if clock.grid.is_due(clock.time_s) {
+        let t_k = clock.grid.next_sample_time_s();
+        let reference = shared.timeline.reference(t_k - shared.start_time_s);
+        let x = &group.state;
+        let y = MeasurementOf {
+            position_m: [x[0], x[1], x[2]],
+            velocity_m_s: [x[3], x[4], x[5]],
+            attitude_rows: attitude_rows(&[x[6], x[7], x[8], x[9]]),
+            body_rate_rad_s: [x[10], x[11], x[12]],
+        };
+        let output = shared
+            .controller
+            .evaluate_with(&reference, &y, &group.previous_cmd_rad_s);
+        group.commit(&output);
+        clock.grid.commit();
+        clock.reference = reference;
+    }
+}
