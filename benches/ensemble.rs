@@ -61,7 +61,7 @@ fn scalar_missions(config: &ClosedLoopConfig, ambients: &[Ambient]) -> f64 {
 
 fn missions_per_second(c: &mut Criterion) {
     let config = ClosedLoopConfig::default();
-    let detected = InstructionSet::detected();
+    let detected = InstructionSet::preferred();
     let mut group = c.benchmark_group(format!("mission_150s_{}threads", threads()));
     group.sample_size(10).measurement_time(Duration::from_secs(5));
     for n in [8, 100, 1000] {

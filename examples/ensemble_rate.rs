@@ -17,7 +17,7 @@ fn main() {
     let args: Vec<String> = std::env::args().skip(1).collect();
     let n: usize = args.first().map_or(100, |a| a.parse().expect("N: a positive integer"));
     let isa = match args.get(1).map(String::as_str) {
-        None => InstructionSet::detected(),
+        None => InstructionSet::preferred(),
         Some(name) => *InstructionSet::ALL
             .iter()
             .find(|isa| isa.name() == name)

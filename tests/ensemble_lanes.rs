@@ -71,7 +71,8 @@ fn every_lane_is_the_scalar_loop_bit_for_bit_on_every_instruction_set() {
     let config = ClosedLoopConfig::default();
     let isas = InstructionSet::supported();
     assert!(isas.contains(&InstructionSet::Baseline));
-    assert!(InstructionSet::detected().is_supported());
+    assert!(InstructionSet::detected().is_supported() && InstructionSet::preferred().is_supported());
+    assert!(InstructionSet::preferred() <= InstructionSet::detected());
     eprintln!(
         "instruction sets tested: {:?}",
         isas.iter().map(|i| i.name()).collect::<Vec<_>>()
@@ -112,6 +113,7 @@ fn a_diverging_lane_stops_and_leaves_the_others_bits_alone() {
         let mut ensemble = Ensemble::new(&config, &ambients).unwrap();
         ensemble.set_instruction_set(isa).unwrap();
         ensemble.advance_to(2.0).unwrap();
+        let held_at_2s = ensemble.held_output(bad);
         // A body rate whose square overflows: the next step is not finite.
         let mut spinning = ensemble.state(bad);
         spinning.vector[10] = 1e200;
@@ -128,6 +130,10 @@ fn a_diverging_lane_stops_and_leaves_the_others_bits_alone() {
         let kept = ensemble.state(bad);
         assert!(kept.is_finite());
         assert_eq!(kept.vector.map(f64::to_bits), spinning.vector.map(f64::to_bits));
+        // And the commands of its last sample before (those of t = 2 s): the
+        // samples taken after it diverged are not committed in its lane.
+        let held = ensemble.held_output(bad);
+        assert_eq!(format!("{held:?}"), format!("{held_at_2s:?}"));
         // Every other vehicle is the scalar loop, bit for bit.
         for (i, ambient) in ambients.iter().enumerate().filter(|(i, _)| *i != bad) {
             let mut cl = ClosedLoop::new(&config, *ambient).unwrap();

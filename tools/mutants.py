@@ -43,10 +43,31 @@ def pytest(*args: str) -> tuple[str, ...]:
 
 MUTATIONS = [
     Mutation(
+        "a diverged vehicle takes its non-finite state",
+        "src/sim/ensemble.rs",
+        "*old = select(&take, new, old);",
+        "*old = *new;",
+        (cargo("--test", "ensemble_lanes", "diverg"),),
+    ),
+    Mutation(
+        "a diverged vehicle keeps committing controller samples",
+        "src/sim/ensemble.rs",
+        "let flying = self.diverged_at_s.map(f64::is_nan);",
+        "let flying = [true; LANES];",
+        (cargo("--test", "ensemble_lanes", "diverg"),),
+    ),
+    Mutation(
+        "the lanes of a group take their vehicles in the wrong order",
+        "src/sim/ensemble.rs",
+        "let plant = |lane: usize| &chunk[lane.min(chunk.len() - 1)];",
+        "let plant = |lane: usize| &chunk[chunk.len() - 1 - lane.min(chunk.len() - 1)];",
+        (cargo("--test", "ensemble_lanes", "bit_for_bit"),),
+    ),
+    Mutation(
         "rotor-gyroscopic term of (38) with the wrong sign",
         "src/control/attitude.rs",
-        "+ omega.cross(&e3()) * (self.rotor_inertia_kg_m2 * signed_rotor_cmd_rad_s)",
-        "- omega.cross(&e3()) * (self.rotor_inertia_kg_m2 * signed_rotor_cmd_rad_s)",
+        "om_x_j_om[0] + om[1] * gyro",
+        "om_x_j_om[0] - om[1] * gyro",
         (cargo("--lib", "control::"),),
     ),
     Mutation(

@@ -23,8 +23,9 @@
 //!
 //! # Instruction sets
 //! The lane kernel is compiled three times, for baseline x86-64 (SSE2), AVX2
-//! with FMA and AVX-512 (F, DQ, VL), and [`InstructionSet::detected`] picks the
-//! widest the processor has at run time; any supported one can be forced
+//! with FMA and AVX-512 (F, DQ, VL); [`InstructionSet::detected`] finds the
+//! widest the processor has at run time, [`InstructionSet::preferred`] (the
+//! default) the one measured fastest, and any supported one can be forced
 //! ([`Ensemble::set_instruction_set`]). Rust does not fuse `a b + c` on its
 //! own, so enabling FMA changes no result. On other architectures there is
 //! only the portable kernel.
@@ -87,6 +88,19 @@ impl InstructionSet {
             .rev()
             .find(|isa| isa.is_supported())
             .unwrap_or(Self::Baseline)
+    }
+
+    /// The kernel an ensemble starts with: AVX2 if the processor has it, else
+    /// the baseline. On the development machine (an AVX-512 processor, 2
+    /// shared cores) the AVX-512 kernel ran 25-40 % slower than the AVX2 one
+    /// in every measurement, so the widest set is not the default; it can be
+    /// chosen with [`Ensemble::set_instruction_set`].
+    pub fn preferred() -> Self {
+        if Self::Avx2.is_supported() {
+            Self::Avx2
+        } else {
+            Self::Baseline
+        }
     }
 
     /// Every supported instruction set, narrowest first.
@@ -269,7 +283,7 @@ impl Ensemble {
             groups,
             ambients: ambients.to_vec(),
             lift_n: plants.iter().map(Plant::lift_n).collect(),
-            instruction_set: InstructionSet::detected(),
+            instruction_set: InstructionSet::preferred(),
             threads: std::thread::available_parallelism().map_or(1, |n| n.get()),
         };
         // The first sample, at t = 0, as ClosedLoop::new takes it.
