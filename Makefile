@@ -2,7 +2,7 @@
 CARGO ?= cargo
 
 .PHONY: uq test lint rust-lint python-lint rust-test python-test importer-test rust-fmi-test importer-table \
-	fmus mission-bin bench-fmus build-tools venv descriptions bench bench-cpu bench-fmpy bench-uq instructions mutants clean
+	fmus mission-bin bench-fmus build-tools venv descriptions bench bench-cpu bench-ensemble bench-fmpy bench-uq instructions mutants clean
 
 VENV := .venv
 PYTHON := $(VENV)/bin/python
@@ -143,6 +143,10 @@ bench-cpu:
 ## instance reused), HexaAirship and the HexaPassThrough baseline (not part of test).
 bench-fmpy: bench-fmus venv
 	$(PYTHON) tools/bench_fmpy.py $(FMU_DIR)/HexaAirship.fmu $(FMU_DIR)/bench/HexaPassThrough.fmu
+
+## bench-ensemble: missions per second of the ensemble (N = 8, 100, 1000) against scalar loops (not part of test).
+bench-ensemble:
+	$(CARGO) bench --locked --bench ensemble
 
 ## instructions: the deterministic benchmark, instruction counts under callgrind (not part of test).
 instructions:
