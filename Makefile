@@ -2,7 +2,7 @@
 CARGO ?= cargo
 
 .PHONY: uq test lint rust-lint python-lint rust-test python-test importer-test rust-fmi-test importer-table \
-	fmus build-tools venv descriptions bench bench-uq instructions mutants clean
+	fmus build-tools venv descriptions bench bench-uq instructions mutants clean c-harness-test fuzz fuzz-tools fuzz-cmin fuzz-seeds
 
 VENV := .venv
 PYTHON := $(VENV)/bin/python
@@ -82,7 +82,7 @@ python-test: fmus venv
 ## importer-test: the FMUs (FMI 2.0 and 3.0, co-simulation and model exchange) and the
 ## SSP in FMPy, libcosim, ecos, the fmucontainer and the Rust `fmi` crate, against the
 ## core library's run; both checkers on the new FMUs; the portable binary's glibc needs.
-importer-test: fmus venv rust-fmi-test
+importer-test: fmus venv rust-fmi-test c-harness-test
 	$(ECOS_ENV) $(PYTHON) -m pytest tests/importers -q -p no:cacheprovider
 
 ## rust-fmi-test: the Rust `fmi` crate as importer (installs libclang if missing).
@@ -117,6 +117,48 @@ python-lint: venv
 
 rust-test:
 	$(CARGO) test --locked --release
+
+## c-harness-test (part of importer-test): a C master (tests/c_harness/harness.c, built
+## with the system cc) dlopens each FMI 2.0 FMU's shipped binary and flies it under
+## valgrind memcheck: no error, no definite leak.
+C_HARNESS := target/c_harness
+C_HARNESS_MODELS := HexaAirshipPlant HexaAirshipController HexaAirship
+VALGRIND := valgrind --tool=memcheck --error-exitcode=1 --leak-check=full --errors-for-leak-kinds=definite \
+	--show-leak-kinds=definite --track-origins=yes --quiet
+c-harness-test: fmus venv
+	@command -v valgrind >/dev/null || { echo "c-harness-test: valgrind is not installed (apt-get install valgrind): the memory check cannot run" >&2; exit 1; }
+	@command -v $(CC) >/dev/null || { echo "c-harness-test: no C compiler ($(CC)) is installed" >&2; exit 1; }
+	mkdir -p $(C_HARNESS)
+	$(CC) -std=c11 -O1 -g -Wall -Wextra -Werror tests/c_harness/harness.c -ldl -o $(C_HARNESS)/harness
+	for m in $(C_HARNESS_MODELS); do rm -rf $(C_HARNESS)/$$m && $(PYTHON) -m zipfile -e $(FMU_DIR)/$$m.fmu $(C_HARNESS)/$$m || exit 1; done
+	$(VALGRIND) $(C_HARNESS)/harness $(addprefix $(C_HARNESS)/,$(C_HARNESS_MODELS))
+
+## fuzz: libFuzzer with AddressSanitizer on the FMI 2.0 C API for FUZZ_SECONDS
+## (nightly toolchain; installs cargo-fuzz if missing). New inputs go to
+## target/fuzz-corpus; findings to fuzz/artifacts/. Not part of test (the
+## committed corpus is replayed there by tests/fmi2_fuzz_corpus.rs).
+FUZZ_SECONDS ?= 60
+FUZZ_JOBS ?= 2
+CARGO_FUZZ_VERSION := 0.13.2
+# -O: release without debug assertions (3x the executions; ASan stays on).
+FUZZ_RUN := $(CARGO) +nightly fuzz run -O fmi2_calls
+fuzz: fuzz-tools
+	mkdir -p target/fuzz-corpus
+	$(FUZZ_RUN) target/fuzz-corpus fuzz/corpus/fmi2_calls -- -fork=$(FUZZ_JOBS) -max_total_time=$(FUZZ_SECONDS) \
+		-timeout=30 -max_len=2048 -print_final_stats=1
+
+fuzz-tools:
+	@$(CARGO) +nightly fuzz --version >/dev/null 2>&1 || $(CARGO) +nightly install cargo-fuzz --locked --version $(CARGO_FUZZ_VERSION)
+
+## fuzz-cmin: merge target/fuzz-corpus into the committed corpus, minimised.
+fuzz-cmin: fuzz-tools
+	mkdir -p target/fuzz-corpus
+	cp -n target/fuzz-corpus/* fuzz/corpus/fmi2_calls/ 2>/dev/null || true
+	$(CARGO) +nightly fuzz cmin -O fmi2_calls fuzz/corpus/fmi2_calls -- -max_len=2048
+
+## fuzz-seeds: structured seeds for the corpus from the model-based test's generator.
+fuzz-seeds:
+	FUZZ_SEEDS=$(abspath fuzz/corpus/fmi2_calls) $(CARGO) test --locked --release --test fmi2_state_machine write_fuzz_seeds -- --ignored
 
 ## bench: the criterion scenes (not part of test).
 bench:

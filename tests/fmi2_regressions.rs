@@ -451,3 +451,76 @@ fn regression_10_fmu_states_are_owned_and_freed_by_their_instance() {
         "resident memory grew by {growth:.1} MB over three rounds of 3000 unfreed states"
     );
 }
+
+/// Deserializes `bytes` and sets the state on `fmu`; the status of the
+/// deserialization (the state is set and freed when it is accepted).
+fn restore(fmu: &Instance, bytes: &[u8]) -> Fmi2Status {
+    let mut state: Fmi2FmuState = std::ptr::null_mut();
+    // SAFETY: a live instance; `bytes` is readable; the state is ours.
+    unsafe {
+        let status = fmi2DeSerializeFMUstate(fmu.c, bytes.as_ptr() as *const c_char, bytes.len(), &mut state);
+        if status == Fmi2Status::Ok {
+            assert_eq!(fmi2SetFMUstate(fmu.c, state), Fmi2Status::Ok);
+            assert_eq!(fmi2FreeFMUstate(fmu.c, &mut state), Fmi2Status::Ok);
+        }
+        status
+    }
+}
+
+/// Found by the model-based test of the state machine
+/// (`tests/fmi2_state_machine.rs`): a master sets parameters after
+/// instantiation, saves and serializes the FMU state, and cannot deserialize
+/// it, because the decoder checked the rules between parameters (here: a
+/// balloon that lifts more than the vehicle weighs cannot hover), which hold
+/// only from initialization on. A state saved before initialization must
+/// round-trip with each value checked alone; the rules apply when it is
+/// initialized, as for values a master sets.
+fn state_saved_before_initialization_round_trips<M: Model>() {
+    let id = M::IDENTIFIER;
+    // V = 20 m^3 is inside its declared range but lifts more than the
+    // default vehicle weighs.
+    let source = instantiate::<M>(&format!("{id}-before-init"));
+    assert_eq!(source.set(&["V"], &[20.0]), Fmi2Status::Ok);
+    let blob = serialized(&source);
+    let target = instantiate::<M>(&format!("{id}-before-init-restored"));
+    assert_eq!(restore(&target, &blob), Fmi2Status::Ok, "{:?}", target.errors());
+    // SAFETY: a live instance.
+    assert_eq!(unsafe { fmi2EnterInitializationMode(target.c) }, Fmi2Status::Error);
+    assert!(has(&target.errors(), &["hover"]), "{:?}", target.errors());
+    // Pending parameters in a state that steps would skip initialization:
+    // a forged blob that claims them is refused.
+    let forged = forge(&blob, |p| {
+        p.replacen("\"state\":\"Instantiated\"", "\"state\":\"StepMode\"", 1)
+    });
+    let target = instantiate::<M>(&format!("{id}-before-init-forged"));
+    assert_eq!(restore(&target, &forged), Fmi2Status::Error);
+    assert!(
+        has(&target.errors(), &["pending initialization"]),
+        "{:?}",
+        target.errors()
+    );
+    // The same values saved in the error state (a call the table forbids).
+    let source = instantiate::<M>(&format!("{id}-error-before-init"));
+    assert_eq!(source.set(&["V"], &[20.0]), Fmi2Status::Ok);
+    // SAFETY: a live instance.
+    assert_eq!(unsafe { fmi2Terminate(source.c) }, Fmi2Status::Error);
+    let blob = serialized(&source);
+    let target = instantiate::<M>(&format!("{id}-error-before-init-restored"));
+    assert_eq!(restore(&target, &blob), Fmi2Status::Ok, "{:?}", target.errors());
+    // A consistent set round-trips and initializes with its values.
+    let source = instantiate::<M>(&format!("{id}-consistent"));
+    assert_eq!(source.set(&["V"], &[6.0]), Fmi2Status::Ok);
+    let blob = serialized(&source);
+    let target = instantiate::<M>(&format!("{id}-consistent-restored"));
+    assert_eq!(restore(&target, &blob), Fmi2Status::Ok, "{:?}", target.errors());
+    // SAFETY: a live instance.
+    assert_eq!(unsafe { fmi2EnterInitializationMode(target.c) }, Fmi2Status::Ok);
+    assert_eq!(target.get(&["V"]), (Fmi2Status::Ok, vec![6.0]));
+}
+
+#[test]
+fn regression_a_state_saved_before_initialization_deserializes_and_is_checked_when_initialized() {
+    state_saved_before_initialization_round_trips::<PlantFmu>();
+    state_saved_before_initialization_round_trips::<ControllerFmu>();
+    state_saved_before_initialization_round_trips::<ClosedLoopFmu>();
+}

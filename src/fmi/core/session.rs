@@ -592,11 +592,58 @@ impl<M: Model> Session<M> {
                 }
             }
         }
+        // Parameters set before the first initialization (or since the last)
+        // need not obey the rules between values yet: those are checked when
+        // initialization mode is entered or left. Such a state keeps only
+        // what a master set (each value checked alone above), on a fresh
+        // model: nothing derived is taken from the bytes, and it is
+        // initialized before a step. Parameters are only ever pending in
+        // these states (set between steps they are applied at once).
+        let pending =
+            matches!(snapshot.state, ModelState::InitializationMode | ModelState::Error) && snapshot.parameters_changed;
+        if snapshot.parameters_changed && !pending && snapshot.state != ModelState::Instantiated {
+            return Err(format!(
+                "the saved state has parameters pending initialization in state {:?}, where no instance has them",
+                snapshot.state
+            ));
+        }
+        if pending || snapshot.state == ModelState::Instantiated {
+            snapshot.model = self.settable_values_on_fresh_model(&snapshot.model)?;
+            return Ok(snapshot);
+        }
         snapshot
             .model
             .revalidate()
             .map_err(|e| format!("the saved state is not a valid state of {}: {e}", M::IDENTIFIER))?;
         Ok(snapshot)
+    }
+
+    /// A model at its start values with every parameter and input of `saved`.
+    fn settable_values_on_fresh_model(&self, saved: &M) -> Result<M, String> {
+        let mut model = M::new()?;
+        for scalar in self.table.scalars() {
+            let variable = &self.table.variables()[scalar.variable];
+            if !matches!(variable.causality, Causality::Parameter | Causality::Input) {
+                continue;
+            }
+            match &variable.kind {
+                Kind::Real {
+                    get, set: Some(set), ..
+                } => set(&mut model, scalar.element, get(saved, scalar.element)),
+                Kind::Boolean {
+                    get, set: Some(set), ..
+                } => set(&mut model, get(saved)),
+                Kind::String {
+                    get, set: Some(set), ..
+                } => {
+                    let text = get(saved).to_owned();
+                    set(&mut model, &text)
+                        .map_err(|e| format!("the saved {} is not acceptable: {e}", variable.name))?;
+                }
+                _ => {}
+            }
+        }
+        Ok(model)
     }
 }
 

@@ -21,7 +21,7 @@ use crate::fmi::models::registry::{Visitor, for_each_model};
 use std::any::Any;
 use std::ffi::{CStr, CString, c_char, c_int};
 use std::panic::catch_unwind;
-use std::sync::Arc;
+use std::sync::{Arc, OnceLock};
 
 /// What the master's `fmi2Component` points to.
 pub struct Fmi2Instance {
@@ -162,17 +162,15 @@ impl Visitor for Instantiate {
         if self.logger.is_none() {
             return;
         }
+        match model_guids().iter().find(|(id, _)| *id == M::IDENTIFIER) {
+            Some((_, Ok(guid))) if *guid == self.guid => {}
+            Some((_, Err(message))) => return self.problems.push(format!("{}: {message}", M::IDENTIFIER)),
+            _ => return,
+        }
         let table = match M::build_table() {
             Ok(table) => table,
             Err(message) => return self.problems.push(format!("{}: {message}", M::IDENTIFIER)),
         };
-        let description = match Fmi2Description::of::<M>(&table) {
-            Ok(d) => d,
-            Err(message) => return self.problems.push(format!("{}: {message}", M::IDENTIFIER)),
-        };
-        if description.guid != self.guid {
-            return;
-        }
         let Some(logger) = self.logger.take() else { return };
         match Session::<M>::new(Arc::new(table), logger) {
             Ok(mut session) => {
@@ -198,6 +196,28 @@ impl Visitor for Instantiate {
             }
         }
     }
+}
+
+/// The FMI 2.0 GUID of each model of this binary (or why its model
+/// description could not be made), by model identifier: rendered at the
+/// first `fmi2Instantiate` and constant after, since rendering a model
+/// description takes milliseconds and an instantiation should not.
+fn model_guids() -> &'static [(&'static str, Result<String, String>)] {
+    static GUIDS: OnceLock<Vec<(&'static str, Result<String, String>)>> = OnceLock::new();
+    GUIDS.get_or_init(|| {
+        struct Guids(Vec<(&'static str, Result<String, String>)>);
+        impl Visitor for Guids {
+            fn visit<M: CoSimulation>(&mut self) {
+                let guid = M::build_table()
+                    .and_then(|table| Fmi2Description::of::<M>(&table))
+                    .map(|description| description.guid);
+                self.0.push((M::IDENTIFIER, guid));
+            }
+        }
+        let mut guids = Guids(Vec::new());
+        for_each_model(&mut guids);
+        guids.0
+    })
 }
 
 /// `fmi2Instantiate`: picks the model by the GUID of its model description.
