@@ -70,11 +70,21 @@ pub fn check_non_negative(name: &str, value: f64) -> Result<(), ParamError> {
     }
 }
 
+/// `check` of `value`, with the name `name()` written only if it fails (the
+/// checks run at every instantiation and initialization).
+pub fn check_named(
+    check: fn(&str, f64) -> Result<(), ParamError>,
+    value: f64,
+    name: impl FnOnce() -> String,
+) -> Result<(), ParamError> {
+    check("", value).or_else(|_| check(&name(), value))
+}
+
 fn check_each(name: &str, values: &[f64], check: fn(&str, f64) -> Result<(), ParamError>) -> Result<(), ParamError> {
     values
         .iter()
         .enumerate()
-        .try_for_each(|(i, &v)| check(&format!("{name}[{}]", i + 1), v))
+        .try_for_each(|(i, &v)| check_named(check, v, || format!("{name}[{}]", i + 1)))
 }
 
 /// Ambient temperature and pressure (the uncertain parameters of Section 5).

@@ -1,7 +1,7 @@
 //! The waypoint mission and its reference `rbar(t)`, `psibar(t)` (docs/model.md
 //! section 8).
 
-use crate::params::{ParamError, check_finite, check_non_negative, check_positive};
+use crate::params::{ParamError, check_finite, check_named, check_non_negative, check_positive};
 use nalgebra::Vector3;
 use serde::{Deserialize, Serialize};
 
@@ -82,17 +82,17 @@ impl Mission {
     /// negative holds.
     pub fn validate(&self) -> Result<(), ParamError> {
         for (i, &x) in self.start_m.iter().enumerate() {
-            check_finite(&format!("mission.start_m[{}]", i + 1), x)?;
+            check_named(check_finite, x, || format!("mission.start_m[{}]", i + 1))?;
         }
         check_finite("mission.start_heading_rad", self.start_heading_rad)?;
         for (n, leg) in self.legs.iter().enumerate() {
             let name = |field: &str| format!("mission.legs[{}].{field}", n + 1);
             for (i, &x) in leg.target_m.iter().enumerate() {
-                check_finite(&format!("{}[{}]", name("target_m"), i + 1), x)?;
+                check_named(check_finite, x, || format!("{}[{}]", name("target_m"), i + 1))?;
             }
-            check_positive(&name("speed_m_s"), leg.speed_m_s)?;
-            check_non_negative(&name("hold_s"), leg.hold_s)?;
-            check_finite(&name("heading_rad"), leg.heading_rad)?;
+            check_named(check_positive, leg.speed_m_s, || name("speed_m_s"))?;
+            check_named(check_non_negative, leg.hold_s, || name("hold_s"))?;
+            check_named(check_finite, leg.heading_rad, || name("heading_rad"))?;
         }
         Ok(())
     }
