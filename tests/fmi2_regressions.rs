@@ -524,3 +524,30 @@ fn regression_a_state_saved_before_initialization_deserializes_and_is_checked_wh
     state_saved_before_initialization_round_trips::<ControllerFmu>();
     state_saved_before_initialization_round_trips::<ClosedLoopFmu>();
 }
+
+/// Found by the fuzzer (`fuzz/`, `make fuzz`): a serialized co-simulation
+/// state whose machine state was replaced by a model-exchange one
+/// (`ContinuousTimeMode`), checksum recomputed, was accepted, and restoring
+/// it put the instance in a state of the other interface. A saved state is
+/// refused unless its machine state is one the instance's interface enters.
+#[test]
+fn regression_b_a_saved_state_in_a_machine_state_of_the_other_interface_is_refused() {
+    let source = instantiate::<PlantFmu>("interface-source");
+    source.start();
+    let blob = serialized(&source);
+    for other in ["EventMode", "ContinuousTimeMode"] {
+        let forged = forge(&blob, |p| {
+            p.replacen("\"state\":\"StepMode\"", &format!("\"state\":\"{other}\""), 1)
+        });
+        let target = instantiate::<PlantFmu>(&format!("interface-{other}"));
+        assert_eq!(deserialize(&target, &forged), Fmi2Status::Error, "{other}");
+        assert!(
+            has(&target.errors(), &["machine state", "never enters"]),
+            "{other}: {:?}",
+            target.errors()
+        );
+    }
+    // The genuine state of the same instance is accepted.
+    let target = instantiate::<PlantFmu>("interface-genuine");
+    assert_eq!(restore(&target, &blob), Fmi2Status::Ok, "{:?}", target.errors());
+}

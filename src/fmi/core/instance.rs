@@ -44,6 +44,8 @@ pub trait Instance: Send {
     fn set_state(&mut self, state: &(dyn Any + Send)) -> bool;
     fn serialize_state(&self, state: &(dyn Any + Send)) -> Result<Vec<u8>, String>;
     fn deserialize_state(&self, bytes: &[u8]) -> Result<StateHandle, String>;
+    /// The machine state a saved state restores (`None` if it is not one of this model).
+    fn saved_machine_state(&self, state: &(dyn Any + Send)) -> Option<ModelState>;
     /// The model-exchange calls, if the model has continuous states.
     fn model_exchange(&mut self) -> Option<&mut dyn ExchangeInstance> {
         None
@@ -136,6 +138,9 @@ impl<M: CoSimulation> Instance for Session<M> {
     }
     fn deserialize_state(&self, bytes: &[u8]) -> Result<StateHandle, String> {
         self.deserialize(bytes).map(|s| Box::new(s) as StateHandle)
+    }
+    fn saved_machine_state(&self, state: &(dyn Any + Send)) -> Option<ModelState> {
+        state.downcast_ref::<Snapshot<M>>().map(Snapshot::state)
     }
     fn model_exchange(&mut self) -> Option<&mut dyn ExchangeInstance> {
         M::exchange_view(self)

@@ -71,6 +71,13 @@ pub struct Snapshot<M> {
     stepped: bool,
 }
 
+impl<M> Snapshot<M> {
+    /// The machine state the saved state restores.
+    pub fn state(&self) -> ModelState {
+        self.state
+    }
+}
+
 /// A running instance of model `M`.
 pub struct Session<M: Model> {
     table: Arc<VariableTable<M>>,

@@ -62,6 +62,19 @@ impl Fmi2Instance {
             .map_err(|why| self.inner.fail(&format!("{}: FMUstate {why}", call.name())))
     }
 
+    /// True if an instance of this interface (co-simulation or model
+    /// exchange) can be in `state`: a saved state in one of the other
+    /// interface's states is refused.
+    fn enters(&self, state: ModelState) -> bool {
+        match state {
+            ModelState::StepMode | ModelState::StepFailed => !self.model_exchange,
+            ModelState::EventMode | ModelState::ContinuousTimeMode => self.model_exchange,
+            ModelState::Instantiated | ModelState::InitializationMode | ModelState::Terminated | ModelState::Error => {
+                true
+            }
+        }
+    }
+
     /// Stores `state` behind `*out` (see [`OwnedStates::store`]).
     ///
     /// # Safety
@@ -951,8 +964,17 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
                 return null(inst, call, "serializedState or FMUstate");
             };
             match inst.inner.deserialize_state(data) {
-                // SAFETY: `state` is non-null and writable by the contract.
-                Ok(snapshot) => unsafe { inst.store_state(call, state, snapshot) },
+                Ok(snapshot) => match inst.inner.saved_machine_state(&*snapshot) {
+                    Some(saved) if inst.enters(saved) => {
+                        // SAFETY: `state` is non-null and writable by the contract.
+                        unsafe { inst.store_state(call, state, snapshot) }
+                    }
+                    saved => inst.inner.fail(&format!(
+                        "{}: the saved state is in machine state {}, which an instance of this interface never enters",
+                        call.name(),
+                        saved.map_or("(unknown)", ModelState::name)
+                    )),
+                },
                 Err(message) => inst.inner.fail(&format!("{}: {message}", call.name())),
             }
         },
