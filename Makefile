@@ -134,17 +134,19 @@ c-harness-test: fmus venv
 	$(VALGRIND) $(C_HARNESS)/harness $(addprefix $(C_HARNESS)/,$(C_HARNESS_MODELS))
 
 ## fuzz: libFuzzer with AddressSanitizer on the FMI 2.0 C API for FUZZ_SECONDS
-## (nightly toolchain; installs cargo-fuzz if missing). New inputs go to
-## target/fuzz-corpus; findings to fuzz/artifacts/. Not part of test (the
+## (nightly toolchain; installs cargo-fuzz if missing), in FUZZ_JOBS processes
+## (more than one: libFuzzer -jobs, each logging to fuzz-<n>.log). New inputs
+## go to target/fuzz-corpus; findings to fuzz/artifacts/. Not part of test (the
 ## committed corpus is replayed there by tests/fmi2_fuzz_corpus.rs).
 FUZZ_SECONDS ?= 60
-FUZZ_JOBS ?= 2
+FUZZ_JOBS ?= 1
 CARGO_FUZZ_VERSION := 0.13.2
 # -O: release without debug assertions (3x the executions; ASan stays on).
 FUZZ_RUN := $(CARGO) +nightly fuzz run -O fmi2_calls
+FUZZ_PARALLEL := $(if $(filter-out 1,$(FUZZ_JOBS)),-jobs=$(FUZZ_JOBS) -workers=$(FUZZ_JOBS))
 fuzz: fuzz-tools
 	mkdir -p target/fuzz-corpus
-	$(FUZZ_RUN) target/fuzz-corpus fuzz/corpus/fmi2_calls -- -fork=$(FUZZ_JOBS) -max_total_time=$(FUZZ_SECONDS) \
+	$(FUZZ_RUN) target/fuzz-corpus fuzz/corpus/fmi2_calls -- $(FUZZ_PARALLEL) -max_total_time=$(FUZZ_SECONDS) \
 		-timeout=30 -max_len=2048 -print_final_stats=1
 
 fuzz-tools:
