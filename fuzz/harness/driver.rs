@@ -1007,11 +1007,14 @@ impl<'m> Harness<'m> {
             }
             self.budget_s -= step;
         }
-        let expect = if !step.is_finite() || step <= 0.0 || !current.is_finite() {
-            Expect::Invalid
-        } else if off > 1e-6 * time.abs().max(1.0) {
-            Expect::Invalid
-        } else if stop.is_some_and(|t| end > t + 1e-6 * t.abs().max(1.0)) {
+        // A bad step, a communication point off the FMU's time, or a step
+        // past the stop time (beyond rounding) must be refused.
+        let expect = if !step.is_finite()
+            || step <= 0.0
+            || !current.is_finite()
+            || off > 1e-6 * time.abs().max(1.0)
+            || stop.is_some_and(|t| end > t + 1e-6 * t.abs().max(1.0))
+        {
             Expect::Invalid
         } else if off != 0.0
             || stop.is_some_and(|t| end > t)

@@ -408,7 +408,7 @@ impl<'a> Reader<'a> {
     }
 
     fn start_stop(&mut self) -> StartStop {
-        let start = if self.u8() % 4 == 0 { self.f64() } else { 0.0 };
+        let start = if self.u8().is_multiple_of(4) { self.f64() } else { 0.0 };
         let stop = match self.u8() % 4 {
             0 => Some(self.f64()),
             1 => Some(start + f64::from(self.u8()) * 0.01),
@@ -480,7 +480,7 @@ impl<'a> Reader<'a> {
                 let offset = match self.u8() % 8 {
                     0..=5 => 0,
                     6 => {
-                        if self.u8() % 2 == 0 {
+                        if self.u8().is_multiple_of(2) {
                             -1
                         } else {
                             1
@@ -492,7 +492,7 @@ impl<'a> Reader<'a> {
             }
             26 => Op::DeSerializeFmuState(s, self.u8(), self.mutation(), self.handle()),
             27 => {
-                let on = self.u8() % 2 == 0;
+                let on = self.u8().is_multiple_of(2);
                 let n = self.u8() as usize % 8;
                 let names = (0..n)
                     .map(|_| match self.u8() % 10 {
@@ -507,7 +507,7 @@ impl<'a> Reader<'a> {
             28 | 29 => {
                 let which = self.u8() % 5;
                 let kind = i32::from(self.u8() % 6);
-                let null = self.u8() % 16 == 0;
+                let null = self.u8().is_multiple_of(16);
                 Op::Status(s, which, kind, null)
             }
             30 => Op::CancelStep(s),
