@@ -16,14 +16,12 @@ use super::state_table::{Call, Interface};
 use super::types::*;
 use crate::fmi::c_abi::{OwnedStates, guarded, install_panic_hook, panic_message, slice, slice_mut, strings};
 use crate::fmi::core::logging::CATEGORIES;
-use crate::fmi::core::{
-    Category, CoSimulation, Instance, Logger, ModelState, Session, StateHandle, Status, VariableTable,
-};
+use crate::fmi::core::{Category, CoSimulation, Instance, Logger, ModelState, Session, StateHandle, Status};
 use crate::fmi::models::registry::{Visitor, for_each_model};
 use std::any::Any;
 use std::ffi::{CStr, CString, c_char, c_int};
 use std::panic::catch_unwind;
-use std::sync::{Arc, OnceLock};
+use std::sync::Arc;
 
 /// What the master's `fmi2Component` points to.
 pub struct Fmi2Instance {
@@ -177,21 +175,19 @@ impl Visitor for Instantiate {
         if self.logger.is_none() {
             return;
         }
-        let table = match known_models().iter().find(|known| known.identifier == M::IDENTIFIER) {
-            Some(KnownModel {
-                built: Ok((guid, table)),
-                ..
-            }) if *guid == self.guid => table,
-            Some(KnownModel {
-                built: Err(message), ..
-            }) => return self.problems.push(format!("{}: {message}", M::IDENTIFIER)),
-            _ => return,
+        let table = match M::build_table() {
+            Ok(table) => table,
+            Err(message) => return self.problems.push(format!("{}: {message}", M::IDENTIFIER)),
         };
-        let Ok(table) = Arc::clone(table).downcast::<VariableTable<M>>() else {
+        let description = match Fmi2Description::of::<M>(&table) {
+            Ok(d) => d,
+            Err(message) => return self.problems.push(format!("{}: {message}", M::IDENTIFIER)),
+        };
+        if description.guid != self.guid {
             return;
-        };
+        }
         let Some(logger) = self.logger.take() else { return };
-        match Session::<M>::new(table, logger) {
+        match Session::<M>::new(Arc::new(table), logger) {
             Ok(mut session) => {
                 if self.model_exchange && session.model_exchange().is_none() {
                     session.logger().log(
@@ -215,39 +211,6 @@ impl Visitor for Instantiate {
             }
         }
     }
-}
-
-/// A model of this binary as `fmi2Instantiate` finds it: the FMI 2.0 GUID
-/// of its model description and its variable table (a `VariableTable<M>`,
-/// immutable, shared by every instance), or why they could not be made.
-struct KnownModel {
-    identifier: &'static str,
-    built: Result<(String, Arc<dyn Any + Send + Sync>), String>,
-}
-
-/// The models of this binary, made at the first `fmi2Instantiate` and
-/// constant after: building a table and rendering its model description (for
-/// the GUID) take milliseconds, and an instantiation should not.
-fn known_models() -> &'static [KnownModel] {
-    static MODELS: OnceLock<Vec<KnownModel>> = OnceLock::new();
-    MODELS.get_or_init(|| {
-        struct Known(Vec<KnownModel>);
-        impl Visitor for Known {
-            fn visit<M: CoSimulation>(&mut self) {
-                let built = M::build_table().and_then(|table| {
-                    let guid = Fmi2Description::of::<M>(&table)?.guid;
-                    Ok((guid, Arc::new(table) as Arc<dyn Any + Send + Sync>))
-                });
-                self.0.push(KnownModel {
-                    identifier: M::IDENTIFIER,
-                    built,
-                });
-            }
-        }
-        let mut known = Known(Vec::new());
-        for_each_model(&mut known);
-        known.0
-    })
 }
 
 /// `fmi2Instantiate`: picks the model by the GUID of its model description.
