@@ -3,7 +3,7 @@
 //! panics caught and kept off the host's stderr, and the registry of the FMU
 //! states an instance handed out (a handle is used only if it is one of them).
 
-use crate::fmi::core::{Instance, StateHandle, Status};
+use crate::fmi::core::{Instance, ModelState, StateHandle, Status};
 use std::any::Any;
 use std::cell::Cell;
 use std::collections::HashSet;
@@ -195,11 +195,25 @@ pub(crate) struct StateCalls<'a> {
     pub(crate) inner: &'a mut dyn Instance,
     pub(crate) call: &'static str,
     pub(crate) argument: &'static str,
+    /// The instance was instantiated for model exchange (else co-simulation).
+    pub(crate) model_exchange: bool,
 }
 
 impl StateCalls<'_> {
     fn fail(&mut self, why: &str) -> Status {
         self.inner.fail(&format!("{}: {why}", self.call))
+    }
+
+    /// True if an instance of this interface can be in `state`: a saved
+    /// state in one of the other interface's states is refused.
+    fn enters(&self, state: ModelState) -> bool {
+        match state {
+            ModelState::StepMode | ModelState::StepFailed => !self.model_exchange,
+            ModelState::EventMode | ModelState::ContinuousTimeMode => self.model_exchange,
+            ModelState::Instantiated | ModelState::InitializationMode | ModelState::Terminated | ModelState::Error => {
+                true
+            }
+        }
     }
 
     fn null(&mut self, what: &str) -> Status {
@@ -310,7 +324,8 @@ impl StateCalls<'_> {
     }
 
     /// `Deserialize`: a state from `size` bytes, checked as fresh values are
-    /// (a valid checksum is not enough), stored behind `*out`.
+    /// (a valid checksum is not enough) and refused in a machine state of the
+    /// other interface, stored behind `*out`.
     ///
     /// # Safety
     /// `bytes` is null (refused if `size > 0`) or points to `size` readable
@@ -320,13 +335,23 @@ impl StateCalls<'_> {
         let (Some(data), false) = (unsafe { slice(bytes, size) }, out.is_null()) else {
             return self.null(&format!("serializedState or {}", self.argument));
         };
-        match self.inner.deserialize_state(data) {
-            // SAFETY: non-null, readable and writable by the caller's contract.
-            Ok(snapshot) => match unsafe { self.states.store(out, snapshot) } {
-                Ok(()) => Status::Ok,
-                Err(why) => self.fail(why),
-            },
-            Err(message) => self.fail(&message),
+        let snapshot = match self.inner.deserialize_state(data) {
+            Ok(snapshot) => snapshot,
+            Err(message) => return self.fail(&message),
+        };
+        match self.inner.saved_machine_state(&*snapshot) {
+            Some(saved) if self.enters(saved) => {}
+            saved => {
+                return self.fail(&format!(
+                    "the saved state is in machine state {}, which an instance of this interface never enters",
+                    saved.map_or("(unknown)", ModelState::name)
+                ));
+            }
+        }
+        // SAFETY: non-null, readable and writable by the caller's contract.
+        match unsafe { self.states.store(out, snapshot) } {
+            Ok(()) => Status::Ok,
+            Err(why) => self.fail(why),
         }
     }
 }

@@ -57,6 +57,7 @@ impl Fmi2Instance {
             inner: self.inner.as_mut(),
             call: call.name(),
             argument: "FMUstate",
+            model_exchange: self.model_exchange,
         }
     }
 }

@@ -112,6 +112,7 @@ impl Fmi3Instance {
             inner: self.inner.as_mut(),
             call: call.name(),
             argument: "FMUState",
+            model_exchange: self.model_exchange,
         }
     }
 }
