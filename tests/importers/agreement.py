@@ -12,7 +12,7 @@ DELAY_AT_1MS_M = (0.3e-3, 1.0e-3)
 
 
 def assert_mission_flown(trajectory: Trajectory) -> None:
-    """The mission ends at P5 = (0, 0, 5) m within 5 cm (MODEL.md section 8)."""
+    """The mission ends at P5 = (0, 0, 5) m within 5 cm (docs/model.md section 8)."""
     x, y, z = trajectory.final_position_m()
     assert (x * x + y * y) ** 0.5 < 0.05 and abs(z - 5.0) < 0.05, (x, y, z)
 
