@@ -50,9 +50,10 @@ fmus: build-tools
 	PATH="$(abspath $(BUILD_VENV))/bin:$$PATH" $(CARGO) zigbuild --locked --release -p hexa_airship -p hexa_airship_packaging --target $(PORTABLE_TARGET)
 	$(PORTABLE_DIR)/hexa_airship_packaging fmus $(PORTABLE_LIBRARY) $(FMU_DIR)
 
-## mission-bin: the core library's CLI, built for this host: the run the FMU tests compare with.
-mission-bin:
-	$(CARGO) build --locked --release --bin airship_mission
+## mission-bin: the core library's CLI, the run the FMU tests compare with. The FMUs'
+## compilation builds it too (same target, same profile), so it costs nothing more:
+## $(PORTABLE_DIR)/airship_mission.
+mission-bin: fmus
 
 ## bench-fmus: the benchmarks' pass-through baseline, HexaPassThrough (FMI 2.0 and 3.0), built
 ## from the same binary as the FMUs into target/fmu/bench/, apart from the product's FMUs.
@@ -127,7 +128,7 @@ python-lint: venv
 	cd tests/importers && ../../$(MYPY) .
 
 rust-test:
-	$(CARGO) test --locked --release
+	$(CARGO) test --locked --profile test-opt
 
 ## c-harness-test (part of importer-test): a C master (tests/c_harness/harness.c, built
 ## with the system cc) dlopens each FMI 2.0 FMU's shipped binary and flies it under

@@ -34,7 +34,7 @@ class Mutation:
 
 
 def cargo(*args: str) -> tuple[str, ...]:
-    return ("cargo", "test", "--locked", "--release", *args)
+    return ("cargo", "test", "--locked", "--profile", "test-opt", *args)
 
 
 def pytest(*args: str) -> tuple[str, ...]:

@@ -17,7 +17,8 @@ import numpy as np
 ROOT = Path(__file__).resolve().parents[2]
 FMU_DIR = ROOT / "target" / "fmu"
 SSP_PATH = FMU_DIR / "HexaAirship.ssp"
-MISSION_BIN = ROOT / "target" / "release" / "airship_mission"
+# Built by `make fmus` beside the FMUs' binary (`make mission-bin`).
+MISSION_BIN = ROOT / "target" / "x86_64-unknown-linux-gnu" / "release" / "airship_mission"
 PLANT, CONTROLLER, CLOSED_LOOP = "HexaAirshipPlant", "HexaAirshipController", "HexaAirship"
 
 STOP_TIME_S = 150.0

@@ -13,7 +13,8 @@ import numpy as np
 import pytest
 
 ROOT = Path(__file__).resolve().parents[2]
-MISSION_BIN = ROOT / "target" / "release" / "airship_mission"
+# Built by `make fmus` beside the FMUs' binary (`make mission-bin`).
+MISSION_BIN = ROOT / "target" / "x86_64-unknown-linux-gnu" / "release" / "airship_mission"
 
 
 def _core_nominal_run(output_interval: float, extra: Iterable[str] = ()) -> dict[str, np.ndarray]:

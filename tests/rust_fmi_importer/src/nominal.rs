@@ -77,9 +77,10 @@ impl Trajectory {
     }
 }
 
-/// The core library's closed-loop run (`target/release/airship_mission`, 10 ms records).
+/// The core library's closed-loop run (10 ms records) by its command-line program,
+/// built by `make fmus` beside the FMUs' binary (`make mission-bin`).
 pub fn core_nominal_run() -> Result<Trajectory, String> {
-    let program = repository().join("target/release/airship_mission");
+    let program = repository().join("target/x86_64-unknown-linux-gnu/release/airship_mission");
     let output = Command::new(&program)
         .args(["--output-interval-s", "0.01"])
         .output()
