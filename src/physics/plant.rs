@@ -374,10 +374,22 @@ impl Plant {
     /// Advances `state` by `dt_s` under constant `input` with classic RK4 in
     /// `n = ceil(dt / h_max)` equal substeps, renormalising the quaternion
     /// after each. `dt_s` may be any positive length.
+    ///
+    /// On a processor with AVX2 and FMA the substeps run in a copy of the
+    /// same code compiled for that instruction set ([`advance_avx2`]): the
+    /// same operations in the same order, so the same bits (Rust never fuses
+    /// a multiply and an add on its own), in fewer instructions.
     pub fn advance(&self, state: &PlantState, input: &PlantInput, dt_s: f64, h_max_s: f64) -> PlantState {
         let held = self.hold(input);
+        let x = &state.vector.data.0[0];
+        #[cfg(target_arch = "x86_64")]
+        if is_x86_feature_detected!("avx2") && is_x86_feature_detected!("fma") {
+            return PlantState {
+                vector: SVector::from(advance_on_avx2(&self.coefficients, x, &held, dt_s, h_max_s)),
+            };
+        }
         let x = advance_with(
-            &state.vector.data.0[0],
+            x,
             dt_s,
             h_max_s,
             &FnField(|v: &[f64; STATE_DIM]| self.derivative_of(v, &held)),
@@ -386,6 +398,43 @@ impl Plant {
             vector: SVector::from(x),
         }
     }
+}
+
+/// [`advance_avx2`] after the check that the processor has AVX2 and FMA.
+#[cfg(target_arch = "x86_64")]
+#[allow(unsafe_code)] // calling a `target_feature` function, as the ensemble's dispatch does
+#[inline(always)]
+fn advance_on_avx2(
+    k: &DerivativeCoefficients,
+    x: &[f64; STATE_DIM],
+    held: &HeldInput,
+    dt_s: f64,
+    h_max_s: f64,
+) -> [f64; STATE_DIM] {
+    // SAFETY: the only caller, `Plant::advance`, checked both features.
+    unsafe { advance_avx2(k, x, held, dt_s, h_max_s) }
+}
+
+/// [`advance_with`] of one vehicle compiled for AVX2 and FMA, the derivative
+/// inlined into each RK4 stage ([`HeldDerivative`]).
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+fn advance_avx2(
+    k: &DerivativeCoefficients,
+    x: &[f64; STATE_DIM],
+    held: &HeldInput,
+    dt_s: f64,
+    h_max_s: f64,
+) -> [f64; STATE_DIM] {
+    advance_with(
+        x,
+        dt_s,
+        h_max_s,
+        &HeldDerivative {
+            coefficients: k,
+            input: held,
+        },
+    )
 }
 
 /// The state derivative of (4), (10), (13), (17) with (20)-(21) solved as the
