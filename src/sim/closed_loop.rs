@@ -223,12 +223,25 @@ impl ClosedLoop {
                 current_s: self.time_s,
             });
         }
+        // A failure in the first segment changes nothing (`integrate_to` keeps
+        // a new state only if it is finite, before it samples), so a call that
+        // ends at the next sample instant needs no checkpoint to undo it.
+        if self.ends_within_one_segment(t_end_s) {
+            return self.integrate_to(t_end_s);
+        }
         let checkpoint = self.checkpoint();
         let result = self.integrate_to(t_end_s);
         if result.is_err() {
             self.restore(checkpoint);
         }
         result
+    }
+
+    /// True if [`ClosedLoop::integrate_to`] reaches `t_end_s` in one segment:
+    /// the next sample instant is not before it (up to rounding).
+    fn ends_within_one_segment(&self, t_end_s: f64) -> bool {
+        let next = self.controller.next_sample_time_s();
+        !(next < t_end_s && !is_close(next, t_end_s))
     }
 
     /// Takes over the dynamic state of `from` (plant state, clock, controller
@@ -281,10 +294,10 @@ impl ClosedLoop {
     fn integrate_to(&mut self, t_end_s: f64) -> Result<(), SimError> {
         while self.time_s < t_end_s {
             let next = self.controller.next_sample_time_s();
-            let segment_end = if next < t_end_s && !is_close(next, t_end_s) {
-                next
-            } else {
+            let segment_end = if self.ends_within_one_segment(t_end_s) {
                 t_end_s
+            } else {
+                next
             };
             let input = PlantInput {
                 rotor_speed_cmd_rad_s: self.held_output().rotor_speed_cmd_rad_s,
