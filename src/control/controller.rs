@@ -152,7 +152,29 @@ impl Controller {
 
     /// One controller sample, without changing the controller:
     /// (32)-(35), (39)-(42), (37)-(38), (43)-(44).
+    ///
+    /// On a processor with AVX2 and FMA this runs a copy compiled for them
+    /// (same bits: [`crate::numerics::has_avx2_fma`]).
     pub fn evaluate(&self, reference: &Reference, y: &Measurement) -> ControllerOutput {
+        #[cfg(target_arch = "x86_64")]
+        if crate::numerics::has_avx2_fma() {
+            #[allow(unsafe_code)] // calling a `target_feature` function, as the ensemble's dispatch does
+            // SAFETY: the processor has both features (checked just above).
+            return unsafe { self.evaluate_avx2(reference, y) };
+        }
+        self.evaluate_scalar(reference, y)
+    }
+
+    /// [`Controller::evaluate`] compiled for AVX2 and FMA.
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2,fma")]
+    fn evaluate_avx2(&self, reference: &Reference, y: &Measurement) -> ControllerOutput {
+        self.evaluate_scalar(reference, y)
+    }
+
+    /// [`Controller::evaluate`] for the instruction set of its caller.
+    #[inline(always)]
+    fn evaluate_scalar(&self, reference: &Reference, y: &Measurement) -> ControllerOutput {
         let lanes = MeasurementOf {
             position_m: y.position_m.data.0[0],
             velocity_m_s: y.velocity_m_s.data.0[0],
