@@ -289,6 +289,47 @@ mod tests {
     }
 
     #[test]
+    fn the_avx2_copy_of_evaluate_gives_the_baseline_bits() {
+        // Controller::evaluate runs the AVX2+FMA copy when the processor has
+        // it; the code compiled for the baseline must give the same bits.
+        let mut c = Controller::new(ControllerParams::default()).unwrap();
+        c.set_previous_rotor_cmd_rad_s(Vector6::new(690.0, 720.0, 700.0, 705.0, 698.0, 712.0));
+        let reference = Reference {
+            position_m: Vector3::new(1.5, -0.7, 5.0),
+            heading_rad: 0.4,
+        };
+        let y = Measurement {
+            position_m: Vector3::new(1.0, -0.2, 4.6),
+            velocity_m_s: Vector3::new(0.2, -0.1, 0.05),
+            attitude: Euler123 {
+                phi: 0.03,
+                theta: -0.02,
+                psi: 0.35,
+            }
+            .to_matrix(),
+            body_rate_rad_s: Vector3::new(0.01, -0.02, 0.03),
+        };
+        let bits = |o: &ControllerOutput| {
+            let mut v: Vec<u64> = o.rotor_speed_cmd_rad_s.iter().map(|x| x.to_bits()).collect();
+            v.extend(o.force_cmd_g_n.iter().map(|x| x.to_bits()));
+            v.extend(o.torque_cmd_b_n_m.iter().map(|x| x.to_bits()));
+            v.extend(o.attitude_cmd.to_array().map(f64::to_bits));
+            v.push(o.force_magnitude_cmd_n.to_bits());
+            v
+        };
+        let baseline = c.evaluate_scalar(&reference, &y);
+        assert!(baseline.torque_cmd_b_n_m.norm() > 0.01, "{}", baseline.torque_cmd_b_n_m);
+        assert_eq!(bits(&c.evaluate(&reference, &y)), bits(&baseline));
+        #[cfg(target_arch = "x86_64")]
+        if crate::numerics::has_avx2_fma() {
+            #[allow(unsafe_code)]
+            // SAFETY: the processor has both features (checked just above).
+            let avx2 = unsafe { c.evaluate_avx2(&reference, &y) };
+            assert_eq!(bits(&avx2), bits(&baseline));
+        }
+    }
+
+    #[test]
     fn uses_its_own_nominal_densities() {
         // The controller ignores the plant's air: only its nominal ambient counts.
         let thin = ControllerParams {

@@ -716,6 +716,35 @@ mod tests {
     }
 
     #[test]
+    fn the_avx2_copy_of_advance_gives_the_baseline_bits() {
+        // Plant::advance runs the AVX2+FMA copy when the processor has it;
+        // the baseline path (derivative_of out of line) must give the same
+        // bits: no fused multiply-add, no reordering.
+        let plant = plant();
+        let input = PlantInput {
+            rotor_speed_cmd_rad_s: Vector6::new(700.0, 930.0, 690.0, -5.0, 705.0, 695.0),
+            disturbance_force_g_n: Vector3::new(0.3, -0.2, 0.1),
+            disturbance_torque_b_n_m: Vector3::new(0.05, 0.02, -0.04),
+        };
+        let held = plant.hold(&input);
+        let x = tumbling_state().vector.data.0[0];
+        let baseline = advance_with(
+            &x,
+            0.0105,
+            1e-3,
+            &FnField(|v: &[f64; STATE_DIM]| plant.derivative_of(v, &held)),
+        );
+        let dispatched = plant.advance(&tumbling_state(), &input, 0.0105, 1e-3).vector.data.0[0];
+        assert_ne!(baseline, x, "the state moved");
+        assert_eq!(dispatched.map(f64::to_bits), baseline.map(f64::to_bits));
+        #[cfg(target_arch = "x86_64")]
+        if crate::numerics::has_avx2_fma() {
+            let avx2 = advance_on_avx2(plant.coefficients(), &x, &held, 0.0105, 1e-3);
+            assert_eq!(avx2.map(f64::to_bits), baseline.map(f64::to_bits));
+        }
+    }
+
+    #[test]
     fn hovers_in_equilibrium_at_the_trim_speed() {
         let plant = plant();
         let w = plant.hover_rotor_speed_rad_s();

@@ -188,6 +188,7 @@ impl ClosedLoop {
 
     /// Runs the controller if the current time is a sample instant not yet
     /// taken; the sample's reference is that of its grid instant `t_k`.
+    #[inline(always)]
     fn sample_if_due(&mut self) {
         if self.controller.is_due(self.time_s) {
             let t_k = self.controller.next_sample_time_s();
@@ -291,7 +292,32 @@ impl ClosedLoop {
         self.controller = checkpoint.controller;
     }
 
+    /// The segments and samples up to `t_end_s`: [`ClosedLoop::integrate_segments`]
+    /// compiled for AVX2 and FMA when the processor has them (same bits:
+    /// [`crate::numerics::has_avx2_fma`]), so that the sampling and the
+    /// bookkeeping around the plant's and the controller's kernels use that
+    /// instruction set too.
     fn integrate_to(&mut self, t_end_s: f64) -> Result<(), SimError> {
+        #[cfg(target_arch = "x86_64")]
+        if crate::numerics::has_avx2_fma() {
+            #[allow(unsafe_code)] // calling a `target_feature` function, as the ensemble's dispatch does
+            // SAFETY: the processor has both features (checked just above).
+            return unsafe { self.integrate_to_avx2(t_end_s) };
+        }
+        self.integrate_segments(t_end_s)
+    }
+
+    /// [`ClosedLoop::integrate_segments`] compiled for AVX2 and FMA.
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2,fma")]
+    fn integrate_to_avx2(&mut self, t_end_s: f64) -> Result<(), SimError> {
+        self.integrate_segments(t_end_s)
+    }
+
+    /// Integrates segment by segment to `t_end_s`, sampling where due; stops
+    /// at the first segment whose end state is not finite, before taking it.
+    #[inline(always)]
+    fn integrate_segments(&mut self, t_end_s: f64) -> Result<(), SimError> {
         while self.time_s < t_end_s {
             let next = self.controller.next_sample_time_s();
             let segment_end = if self.ends_within_one_segment(t_end_s) {
@@ -357,5 +383,56 @@ impl ClosedLoop {
             history.samples.push(cl.sample());
         }
         Ok(history)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// What a failed `advance_to` must leave as it was.
+    fn dynamic_state(cl: &ClosedLoop) -> (PlantState, f64, u64, ControllerOutput) {
+        (
+            cl.state,
+            cl.time_s,
+            cl.controller.grid().committed_samples(),
+            *cl.held_output(),
+        )
+    }
+
+    /// A loop that a huge disturbance torque (N m) makes diverge.
+    fn diverging_loop() -> ClosedLoop {
+        let mut cl = ClosedLoop::new(&ClosedLoopConfig::default(), Ambient::NOMINAL).unwrap();
+        cl.set_disturbance(Vector3::zeros(), Vector3::new(1e6, 0.0, 0.0));
+        cl
+    }
+
+    /// Advances `cl` by `step_s`; on failure asserts that the call left the
+    /// loop as it was and returns the time of the last finite state.
+    fn failed_advance(cl: &mut ClosedLoop, step_s: f64) -> Option<f64> {
+        let before = dynamic_state(cl);
+        match cl.advance_to(cl.time_s() + step_s) {
+            Ok(()) => None,
+            Err(SimError::NonFinite { time_s }) => {
+                assert_eq!(dynamic_state(cl), before, "a failed call changed the loop");
+                Some(time_s)
+            }
+            Err(e) => panic!("{e}"),
+        }
+    }
+
+    #[test]
+    fn a_failed_advance_leaves_the_loop_as_it_was() {
+        // Calls of one segment each (no checkpoint is taken)...
+        let mut cl = diverging_loop();
+        let last_finite_s = (0..10_000)
+            .find_map(|_| failed_advance(&mut cl, 1e-3))
+            .expect("the loop diverges");
+        assert!(last_finite_s >= 0.006, "diverged at once: {last_finite_s} s");
+        // ...and one call of ten segments that fails in its sixth (the
+        // checkpoint undoes the five before it).
+        let mut cl = diverging_loop();
+        cl.advance_to(last_finite_s - 0.005).unwrap();
+        assert_eq!(failed_advance(&mut cl, 0.01), Some(last_finite_s));
     }
 }
