@@ -40,6 +40,45 @@ impl AttitudeCommand {
     }
 }
 
+/// A heading command `psibar` (rad) with the sine and cosine that (42) takes
+/// of it. A mission's heading is constant over a leg, so a caller that samples
+/// it keeps one and renews it only when the heading changes
+/// ([`HeadingCmd::at`]), instead of calling `sin_cos` at every sample.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct HeadingCmd {
+    /// `psibar`, rad.
+    pub rad: f64,
+    /// `sin(psibar)`.
+    pub sin: f64,
+    /// `cos(psibar)`.
+    pub cos: f64,
+}
+
+impl HeadingCmd {
+    /// The heading `rad` and its `sin_cos`.
+    pub fn new(rad: f64) -> Self {
+        let (sin, cos) = rad.sin_cos();
+        Self { rad, sin, cos }
+    }
+
+    /// `self` if it is the heading `rad` bit for bit, else [`HeadingCmd::new`]`(rad)`.
+    #[inline(always)]
+    pub fn at(self, rad: f64) -> Self {
+        if self.rad.to_bits() == rad.to_bits() {
+            self
+        } else {
+            Self::new(rad)
+        }
+    }
+}
+
+impl Default for HeadingCmd {
+    /// Heading 0: `sin = 0`, `cos = 1`.
+    fn default() -> Self {
+        Self::new(0.0)
+    }
+}
+
 /// [`AttitudeCommand`] for one vehicle or one per lane ([`Real`]).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct AttitudeCommandOf<R> {
@@ -56,20 +95,25 @@ impl<R: Real> AttitudeCommandOf<R> {
     /// so that its sine and cosine are taken once.
     #[inline(always)]
     pub fn new(force_cmd_g_n: &[R; 3], heading_cmd_rad: f64) -> Self {
+        Self::with_heading(force_cmd_g_n, &HeadingCmd::new(heading_cmd_rad))
+    }
+
+    /// [`AttitudeCommandOf::new`] with the heading's sine and cosine given.
+    #[inline(always)]
+    pub fn with_heading(force_cmd_g_n: &[R; 3], heading: &HeadingCmd) -> Self {
         let f = force_cmd_g_n;
         let magnitude = (f[0] * f[0] + f[1] * f[1] + f[2] * f[2]).sqrt();
         let [n1, n2, n3] = [f[0] / magnitude, f[1] / magnitude, f[2] / magnitude];
         let angles = [
             (-n2).zip_map(n3, atan2),
             n1.clamp_to(R::splat(-1.0), R::splat(1.0)).map(f64::asin),
-            R::splat(heading_cmd_rad),
+            R::splat(heading.rad),
         ];
         // cos and sin of thetabar and phibar, from n (module documentation).
         let rho = (n2 * n2 + n3 * n3).sqrt();
         let (s2, c2) = (n1, rho);
         let (s1, c1) = (-n2 / rho, n3 / rho);
-        let (s3, c3) = heading_cmd_rad.sin_cos();
-        let (s3, c3) = (R::splat(s3), R::splat(c3));
+        let (s3, c3) = (R::splat(heading.sin), R::splat(heading.cos));
         let rows = [
             [c2 * c3, c1 * s3 + s1 * s2 * c3, s1 * s3 - c1 * s2 * c3],
             [-c2 * s3, c1 * c3 - s1 * s2 * s3, s1 * c3 + c1 * s2 * s3],
@@ -217,6 +261,21 @@ impl AttitudeLaw {
 mod tests {
     use super::*;
     use crate::frames::e3;
+
+    #[test]
+    fn a_kept_heading_is_renewed_only_when_the_heading_changes() {
+        let kept = HeadingCmd::new(0.7);
+        assert_eq!((kept.sin, kept.cos), 0.7f64.sin_cos());
+        assert_eq!(kept.at(0.7), kept);
+        let renewed = kept.at(-1.3);
+        assert_eq!(
+            (renewed.rad, renewed.sin, renewed.cos),
+            (-1.3, (-1.3f64).sin(), (-1.3f64).cos())
+        );
+        // -0 and +0 are different bits: renewed, to the same sine and cosine.
+        assert_eq!(HeadingCmd::default().at(-0.0).rad.to_bits(), (-0.0f64).to_bits());
+        assert_eq!((HeadingCmd::default().sin, HeadingCmd::default().cos), (0.0, 1.0));
+    }
 
     #[test]
     fn attitude_command_tilts_the_thrust_onto_the_force_command() {

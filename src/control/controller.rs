@@ -3,7 +3,7 @@
 //! per controller sample.
 
 use super::allocation::Allocation;
-use super::attitude::{AttitudeCommandOf, AttitudeLaw, rows_of};
+use super::attitude::{AttitudeCommandOf, AttitudeLaw, HeadingCmd, rows_of};
 use super::mission::Reference;
 use super::position::PositionLaw;
 use crate::frames::Euler123;
@@ -152,36 +152,55 @@ impl Controller {
 
     /// One controller sample, without changing the controller:
     /// (32)-(35), (39)-(42), (37)-(38), (43)-(44).
+    pub fn evaluate(&self, reference: &Reference, y: &Measurement) -> ControllerOutput {
+        self.evaluate_at_heading(reference, &HeadingCmd::new(reference.heading_rad), y)
+    }
+
+    /// [`Controller::evaluate`] with the sine and cosine of the heading command
+    /// kept by the caller: `heading` is [`HeadingCmd::new`] of
+    /// `reference.heading_rad`.
     ///
     /// On a processor with AVX2 and FMA this runs a copy compiled for them
     /// (same bits: [`crate::numerics::has_avx2_fma`]).
-    pub fn evaluate(&self, reference: &Reference, y: &Measurement) -> ControllerOutput {
+    #[inline(always)]
+    pub fn evaluate_at_heading(
+        &self,
+        reference: &Reference,
+        heading: &HeadingCmd,
+        y: &Measurement,
+    ) -> ControllerOutput {
         #[cfg(target_arch = "x86_64")]
         if crate::numerics::has_avx2_fma() {
             #[allow(unsafe_code)] // calling a `target_feature` function, as the ensemble's dispatch does
             // SAFETY: the processor has both features (checked just above).
-            return unsafe { self.evaluate_avx2(reference, y) };
+            return unsafe { self.evaluate_avx2(reference, heading, y) };
         }
-        self.evaluate_scalar(reference, y)
+        self.evaluate_baseline(reference, heading, y)
     }
 
-    /// [`Controller::evaluate`] compiled for AVX2 and FMA.
+    /// [`Controller::evaluate_at_heading`] compiled for AVX2 and FMA.
     #[cfg(target_arch = "x86_64")]
     #[target_feature(enable = "avx2,fma")]
-    fn evaluate_avx2(&self, reference: &Reference, y: &Measurement) -> ControllerOutput {
-        self.evaluate_scalar(reference, y)
+    fn evaluate_avx2(&self, reference: &Reference, heading: &HeadingCmd, y: &Measurement) -> ControllerOutput {
+        self.evaluate_scalar(reference, heading, y)
     }
 
-    /// [`Controller::evaluate`] for the instruction set of its caller.
+    /// [`Controller::evaluate_at_heading`] for the target's baseline.
+    #[inline(never)]
+    fn evaluate_baseline(&self, reference: &Reference, heading: &HeadingCmd, y: &Measurement) -> ControllerOutput {
+        self.evaluate_scalar(reference, heading, y)
+    }
+
+    /// [`Controller::evaluate_at_heading`] for the instruction set of its caller.
     #[inline(always)]
-    fn evaluate_scalar(&self, reference: &Reference, y: &Measurement) -> ControllerOutput {
+    fn evaluate_scalar(&self, reference: &Reference, heading: &HeadingCmd, y: &Measurement) -> ControllerOutput {
         let lanes = MeasurementOf {
             position_m: y.position_m.data.0[0],
             velocity_m_s: y.velocity_m_s.data.0[0],
             attitude_rows: rows_of(&y.attitude),
             body_rate_rad_s: y.body_rate_rad_s.data.0[0],
         };
-        let out = self.evaluate_with(reference, &lanes, &self.previous_cmd_rad_s.data.0[0]);
+        let out = self.evaluate_with_heading(reference, heading, &lanes, &self.previous_cmd_rad_s.data.0[0]);
         let [phi, theta, psi] = out.attitude_cmd_rad;
         ControllerOutput {
             rotor_speed_cmd_rad_s: Vector6::from(out.rotor_speed_cmd_rad_s),
@@ -202,10 +221,25 @@ impl Controller {
         y: &MeasurementOf<R>,
         previous_cmd_rad_s: &[R; 6],
     ) -> ControllerOutputOf<R> {
+        let heading = HeadingCmd::new(reference.heading_rad);
+        self.evaluate_with_heading(reference, &heading, y, previous_cmd_rad_s)
+    }
+
+    /// [`Controller::evaluate_with`] with `heading` = [`HeadingCmd::new`] of
+    /// `reference.heading_rad` kept by the caller.
+    #[inline(always)]
+    pub fn evaluate_with_heading<R: Real>(
+        &self,
+        reference: &Reference,
+        heading: &HeadingCmd,
+        y: &MeasurementOf<R>,
+        previous_cmd_rad_s: &[R; 6],
+    ) -> ControllerOutputOf<R> {
+        debug_assert_eq!(heading.rad.to_bits(), reference.heading_rad.to_bits());
         let force_cmd_g_n =
             self.position
                 .force_command_of(&reference.position_m.data.0[0], &y.position_m, &y.velocity_m_s);
-        let attitude_cmd = AttitudeCommandOf::new(&force_cmd_g_n, reference.heading_rad);
+        let attitude_cmd = AttitudeCommandOf::with_heading(&force_cmd_g_n, heading);
         let torque_cmd_b_n_m = self.attitude.torque_command_of(
             &y.attitude_rows,
             &attitude_cmd.rows,
@@ -317,14 +351,15 @@ mod tests {
             v.push(o.force_magnitude_cmd_n.to_bits());
             v
         };
-        let baseline = c.evaluate_scalar(&reference, &y);
+        let heading = HeadingCmd::new(reference.heading_rad);
+        let baseline = c.evaluate_baseline(&reference, &heading, &y);
         assert!(baseline.torque_cmd_b_n_m.norm() > 0.01, "{}", baseline.torque_cmd_b_n_m);
         assert_eq!(bits(&c.evaluate(&reference, &y)), bits(&baseline));
         #[cfg(target_arch = "x86_64")]
         if crate::numerics::has_avx2_fma() {
             #[allow(unsafe_code)]
             // SAFETY: the processor has both features (checked just above).
-            let avx2 = unsafe { c.evaluate_avx2(&reference, &y) };
+            let avx2 = unsafe { c.evaluate_avx2(&reference, &heading, &y) };
             assert_eq!(bits(&avx2), bits(&baseline));
         }
     }

@@ -10,6 +10,7 @@ pub mod position;
 pub mod sampled;
 pub mod saturation;
 
+pub use attitude::HeadingCmd;
 pub use controller::{Controller, ControllerOutput, ControllerOutputOf, Measurement, MeasurementOf};
 pub use mission::{Leg, Mission, Reference, Timeline};
 pub use sampled::{SampleGrid, SampledController};

@@ -9,6 +9,7 @@
 //! the master steps past the instant; a Model Exchange master would schedule
 //! [`SampledController::next_sample_time_s`] as a time event.
 
+use super::attitude::HeadingCmd;
 use super::controller::{Controller, ControllerOutput, Measurement};
 use super::mission::Reference;
 use crate::numerics::is_close;
@@ -127,6 +128,18 @@ impl SampledController {
     /// without changing anything.
     pub fn evaluate(&self, reference: &Reference, y: &Measurement) -> ControllerOutput {
         self.controller.evaluate(reference, y)
+    }
+
+    /// [`SampledController::evaluate`] with the heading's sine and cosine kept
+    /// by the caller ([`Controller::evaluate_at_heading`]).
+    #[inline(always)]
+    pub fn evaluate_at_heading(
+        &self,
+        reference: &Reference,
+        heading: &HeadingCmd,
+        y: &Measurement,
+    ) -> ControllerOutput {
+        self.controller.evaluate_at_heading(reference, heading, y)
     }
 
     /// Applies a sample: holds `output` and `reference` from now on, and the

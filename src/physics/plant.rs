@@ -354,6 +354,7 @@ impl Plant {
     }
 
     /// The input as it is held over a step: the clamp of (4) applied once.
+    #[inline(always)]
     pub fn hold(&self, input: &PlantInput) -> HeldInput {
         HeldInput::new(
             &self.coefficients,
@@ -379,6 +380,7 @@ impl Plant {
     /// same code compiled for that instruction set ([`advance_avx2`],
     /// [`crate::numerics::has_avx2_fma`]): the same bits, 14 % fewer
     /// instructions over the nominal mission.
+    #[inline(always)]
     pub fn advance(&self, state: &PlantState, input: &PlantInput, dt_s: f64, h_max_s: f64) -> PlantState {
         let held = self.hold(input);
         let x = &state.vector.data.0[0];
@@ -388,15 +390,21 @@ impl Plant {
                 vector: SVector::from(advance_on_avx2(&self.coefficients, x, &held, dt_s, h_max_s)),
             };
         }
-        let x = advance_with(
+        PlantState {
+            vector: SVector::from(self.advance_baseline(x, &held, dt_s, h_max_s)),
+        }
+    }
+
+    /// [`Plant::advance`] for the target's baseline, with one out-of-line
+    /// derivative per RK4 stage.
+    #[inline(never)]
+    fn advance_baseline(&self, x: &[f64; STATE_DIM], held: &HeldInput, dt_s: f64, h_max_s: f64) -> [f64; STATE_DIM] {
+        advance_with(
             x,
             dt_s,
             h_max_s,
-            &FnField(|v: &[f64; STATE_DIM]| self.derivative_of(v, &held)),
-        );
-        PlantState {
-            vector: SVector::from(x),
-        }
+            &FnField(|v: &[f64; STATE_DIM]| self.derivative_of(v, held)),
+        )
     }
 }
 

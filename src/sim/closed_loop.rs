@@ -8,7 +8,9 @@
 //! controller's sampling.
 
 use super::history::{History, Sample};
-use crate::control::{Controller, ControllerOutput, Measurement, Mission, Reference, SampledController, Timeline};
+use crate::control::{
+    Controller, ControllerOutput, HeadingCmd, Measurement, Mission, Reference, SampledController, Timeline,
+};
 use crate::numerics::is_close;
 use crate::params::{Ambient, ControllerParams, ParamError, VehicleParams, check_positive};
 use crate::physics::{Plant, PlantInput, PlantState};
@@ -104,6 +106,10 @@ pub struct ClosedLoop {
     time_s: f64,
     disturbance_force_g_n: Vector3<f64>,
     disturbance_torque_b_n_m: Vector3<f64>,
+    /// The heading command of the last sample with its sine and cosine,
+    /// renewed when the heading changes (a cache: any consistent value will do).
+    #[serde(skip)]
+    heading: HeadingCmd,
 }
 
 impl ClosedLoop {
@@ -145,6 +151,7 @@ impl ClosedLoop {
             time_s: start_time_s,
             disturbance_force_g_n: Vector3::zeros(),
             disturbance_torque_b_n_m: Vector3::zeros(),
+            heading: HeadingCmd::default(),
         };
         cl.sample_if_due();
         Ok(cl)
@@ -199,7 +206,8 @@ impl ClosedLoop {
                 attitude: self.state.attitude_matrix(),
                 body_rate_rad_s: self.state.body_rate(),
             };
-            let output = self.controller.evaluate(&reference, &y);
+            self.heading = self.heading.at(reference.heading_rad);
+            let output = self.controller.evaluate_at_heading(&reference, &self.heading, &y);
             self.controller.commit(reference, output);
         }
     }
