@@ -345,23 +345,11 @@ impl Plant {
     }
 
     /// State derivative `dx/dt = f(params, ambient, x, u)` of (4), (10), (13),
-    /// (17) with (20)-(21) solved as the generalized-mass system above; on a
-    /// processor with AVX2 and FMA compiled for them ([`derivative_avx2`], same
-    /// bits: [`crate::numerics::has_avx2_fma`]).
+    /// (17) with (20)-(21) solved as the generalized-mass system above.
     pub fn derivative(&self, state: &PlantState, input: &PlantInput) -> PlantState {
         let held = self.hold(input);
-        let x = &state.vector.data.0[0];
-        #[cfg(target_arch = "x86_64")]
-        if crate::numerics::has_avx2_fma() {
-            #[allow(unsafe_code)] // calling a `target_feature` function, as the ensemble's dispatch does
-            // SAFETY: the processor has both features (checked just above).
-            let dx = unsafe { derivative_avx2(&self.coefficients, x, &held) };
-            return PlantState {
-                vector: SVector::from(dx),
-            };
-        }
         PlantState {
-            vector: SVector::from(self.derivative_of(x, &held)),
+            vector: SVector::from(self.derivative_of(&state.vector.data.0[0], &held)),
         }
     }
 
@@ -418,13 +406,6 @@ impl Plant {
             &FnField(|v: &[f64; STATE_DIM]| self.derivative_of(v, held)),
         )
     }
-}
-
-/// [`derivative_with`] of one vehicle compiled for AVX2 and FMA.
-#[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx2,fma")]
-fn derivative_avx2(k: &DerivativeCoefficients, x: &[f64; STATE_DIM], u: &HeldInput) -> [f64; STATE_DIM] {
-    derivative_with(k, x, u)
 }
 
 /// [`advance_avx2`] after the check that the processor has AVX2 and FMA.
@@ -769,10 +750,6 @@ mod tests {
             let avx2 = advance_on_avx2(plant.coefficients(), &x, &held, 0.0105, 1e-3);
             assert_eq!(avx2.map(f64::to_bits), baseline.map(f64::to_bits));
         }
-        // The derivative alone, likewise.
-        let dx = plant.derivative(&tumbling_state(), &input).vector.data.0[0];
-        assert_eq!(dx.map(f64::to_bits), plant.derivative_of(&x, &held).map(f64::to_bits));
-        assert!(dx[10..13].iter().all(|a| a.abs() > 1e-6), "{dx:?}");
     }
 
     #[test]
