@@ -377,7 +377,7 @@ impl Plant {
     /// after each. `dt_s` may be any positive length.
     ///
     /// On a processor with AVX2 and FMA the substeps run in a copy of the
-    /// same code compiled for that instruction set ([`advance_avx2`],
+    /// same code compiled for that instruction set (`advance_avx2`,
     /// [`crate::numerics::has_avx2_fma`]): the same bits, 14 % fewer
     /// instructions over the nominal mission.
     #[inline(always)]

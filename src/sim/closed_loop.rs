@@ -250,7 +250,7 @@ impl ClosedLoop {
     /// the next sample instant is not before it (up to rounding).
     fn ends_within_one_segment(&self, t_end_s: f64) -> bool {
         let next = self.controller.next_sample_time_s();
-        !(next < t_end_s && !is_close(next, t_end_s))
+        if next < t_end_s { is_close(next, t_end_s) } else { true }
     }
 
     /// Takes over the dynamic state of `from` (plant state, clock, controller
