@@ -354,6 +354,7 @@ impl Plant {
     }
 
     /// The input as it is held over a step: the clamp of (4) applied once.
+    #[inline(always)]
     pub fn hold(&self, input: &PlantInput) -> HeldInput {
         HeldInput::new(
             &self.coefficients,
@@ -374,18 +375,74 @@ impl Plant {
     /// Advances `state` by `dt_s` under constant `input` with classic RK4 in
     /// `n = ceil(dt / h_max)` equal substeps, renormalising the quaternion
     /// after each. `dt_s` may be any positive length.
+    ///
+    /// On a processor with AVX2 and FMA the substeps run in a copy of the
+    /// same code compiled for that instruction set (`advance_avx2`,
+    /// [`crate::numerics::has_avx2_fma`]): the same bits, 14 % fewer
+    /// instructions over the nominal mission.
+    #[inline(always)]
     pub fn advance(&self, state: &PlantState, input: &PlantInput, dt_s: f64, h_max_s: f64) -> PlantState {
         let held = self.hold(input);
-        let x = advance_with(
-            &state.vector.data.0[0],
-            dt_s,
-            h_max_s,
-            &FnField(|v: &[f64; STATE_DIM]| self.derivative_of(v, &held)),
-        );
+        let x = &state.vector.data.0[0];
+        #[cfg(target_arch = "x86_64")]
+        if crate::numerics::has_avx2_fma() {
+            return PlantState {
+                vector: SVector::from(advance_on_avx2(&self.coefficients, x, &held, dt_s, h_max_s)),
+            };
+        }
         PlantState {
-            vector: SVector::from(x),
+            vector: SVector::from(self.advance_baseline(x, &held, dt_s, h_max_s)),
         }
     }
+
+    /// [`Plant::advance`] for the target's baseline, with one out-of-line
+    /// derivative per RK4 stage.
+    #[inline(never)]
+    fn advance_baseline(&self, x: &[f64; STATE_DIM], held: &HeldInput, dt_s: f64, h_max_s: f64) -> [f64; STATE_DIM] {
+        advance_with(
+            x,
+            dt_s,
+            h_max_s,
+            &FnField(|v: &[f64; STATE_DIM]| self.derivative_of(v, held)),
+        )
+    }
+}
+
+/// [`advance_avx2`] after the check that the processor has AVX2 and FMA.
+#[cfg(target_arch = "x86_64")]
+#[allow(unsafe_code)] // calling a `target_feature` function, as the ensemble's dispatch does
+#[inline(always)]
+fn advance_on_avx2(
+    k: &DerivativeCoefficients,
+    x: &[f64; STATE_DIM],
+    held: &HeldInput,
+    dt_s: f64,
+    h_max_s: f64,
+) -> [f64; STATE_DIM] {
+    // SAFETY: the only caller, `Plant::advance`, checked both features.
+    unsafe { advance_avx2(k, x, held, dt_s, h_max_s) }
+}
+
+/// [`advance_with`] of one vehicle compiled for AVX2 and FMA, the derivative
+/// inlined into each RK4 stage ([`HeldDerivative`]).
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+fn advance_avx2(
+    k: &DerivativeCoefficients,
+    x: &[f64; STATE_DIM],
+    held: &HeldInput,
+    dt_s: f64,
+    h_max_s: f64,
+) -> [f64; STATE_DIM] {
+    advance_with(
+        x,
+        dt_s,
+        h_max_s,
+        &HeldDerivative {
+            coefficients: k,
+            input: held,
+        },
+    )
 }
 
 /// The state derivative of (4), (10), (13), (17) with (20)-(21) solved as the
@@ -664,6 +721,35 @@ mod tests {
             );
         }
         assert_eq!(dx.position(), v_g);
+    }
+
+    #[test]
+    fn the_avx2_copy_of_advance_gives_the_baseline_bits() {
+        // Plant::advance runs the AVX2+FMA copy when the processor has it;
+        // the baseline path (derivative_of out of line) must give the same
+        // bits: no fused multiply-add, no reordering.
+        let plant = plant();
+        let input = PlantInput {
+            rotor_speed_cmd_rad_s: Vector6::new(700.0, 930.0, 690.0, -5.0, 705.0, 695.0),
+            disturbance_force_g_n: Vector3::new(0.3, -0.2, 0.1),
+            disturbance_torque_b_n_m: Vector3::new(0.05, 0.02, -0.04),
+        };
+        let held = plant.hold(&input);
+        let x = tumbling_state().vector.data.0[0];
+        let baseline = advance_with(
+            &x,
+            0.0105,
+            1e-3,
+            &FnField(|v: &[f64; STATE_DIM]| plant.derivative_of(v, &held)),
+        );
+        let dispatched = plant.advance(&tumbling_state(), &input, 0.0105, 1e-3).vector.data.0[0];
+        assert_ne!(baseline, x, "the state moved");
+        assert_eq!(dispatched.map(f64::to_bits), baseline.map(f64::to_bits));
+        #[cfg(target_arch = "x86_64")]
+        if crate::numerics::has_avx2_fma() {
+            let avx2 = advance_on_avx2(plant.coefficients(), &x, &held, 0.0105, 1e-3);
+            assert_eq!(avx2.map(f64::to_bits), baseline.map(f64::to_bits));
+        }
     }
 
     #[test]

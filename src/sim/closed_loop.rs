@@ -8,7 +8,9 @@
 //! controller's sampling.
 
 use super::history::{History, Sample};
-use crate::control::{Controller, ControllerOutput, Measurement, Mission, Reference, SampledController, Timeline};
+use crate::control::{
+    Controller, ControllerOutput, HeadingCmd, Measurement, Mission, Reference, SampledController, Timeline,
+};
 use crate::numerics::is_close;
 use crate::params::{Ambient, ControllerParams, ParamError, VehicleParams, check_positive};
 use crate::physics::{Plant, PlantInput, PlantState};
@@ -104,6 +106,10 @@ pub struct ClosedLoop {
     time_s: f64,
     disturbance_force_g_n: Vector3<f64>,
     disturbance_torque_b_n_m: Vector3<f64>,
+    /// The heading command of the last sample with its sine and cosine,
+    /// renewed when the heading changes (a cache: any consistent value will do).
+    #[serde(skip)]
+    heading: HeadingCmd,
 }
 
 impl ClosedLoop {
@@ -145,6 +151,7 @@ impl ClosedLoop {
             time_s: start_time_s,
             disturbance_force_g_n: Vector3::zeros(),
             disturbance_torque_b_n_m: Vector3::zeros(),
+            heading: HeadingCmd::default(),
         };
         cl.sample_if_due();
         Ok(cl)
@@ -188,6 +195,7 @@ impl ClosedLoop {
 
     /// Runs the controller if the current time is a sample instant not yet
     /// taken; the sample's reference is that of its grid instant `t_k`.
+    #[inline(always)]
     fn sample_if_due(&mut self) {
         if self.controller.is_due(self.time_s) {
             let t_k = self.controller.next_sample_time_s();
@@ -198,7 +206,8 @@ impl ClosedLoop {
                 attitude: self.state.attitude_matrix(),
                 body_rate_rad_s: self.state.body_rate(),
             };
-            let output = self.controller.evaluate(&reference, &y);
+            self.heading = self.heading.at(reference.heading_rad);
+            let output = self.controller.evaluate_at_heading(&reference, &self.heading, &y);
             self.controller.commit(reference, output);
         }
     }
@@ -223,12 +232,25 @@ impl ClosedLoop {
                 current_s: self.time_s,
             });
         }
+        // A failure in the first segment changes nothing (`integrate_to` keeps
+        // a new state only if it is finite, before it samples), so a call that
+        // ends at the next sample instant needs no checkpoint to undo it.
+        if self.ends_within_one_segment(t_end_s) {
+            return self.integrate_to(t_end_s);
+        }
         let checkpoint = self.checkpoint();
         let result = self.integrate_to(t_end_s);
         if result.is_err() {
             self.restore(checkpoint);
         }
         result
+    }
+
+    /// True if [`ClosedLoop::integrate_to`] reaches `t_end_s` in one segment:
+    /// the next sample instant is not before it (up to rounding).
+    fn ends_within_one_segment(&self, t_end_s: f64) -> bool {
+        let next = self.controller.next_sample_time_s();
+        if next < t_end_s { is_close(next, t_end_s) } else { true }
     }
 
     /// Takes over the dynamic state of `from` (plant state, clock, controller
@@ -278,13 +300,38 @@ impl ClosedLoop {
         self.controller = checkpoint.controller;
     }
 
+    /// The segments and samples up to `t_end_s`: [`ClosedLoop::integrate_segments`]
+    /// compiled for AVX2 and FMA when the processor has them (same bits:
+    /// [`crate::numerics::has_avx2_fma`]), so that the sampling and the
+    /// bookkeeping around the plant's and the controller's kernels use that
+    /// instruction set too.
     fn integrate_to(&mut self, t_end_s: f64) -> Result<(), SimError> {
+        #[cfg(target_arch = "x86_64")]
+        if crate::numerics::has_avx2_fma() {
+            #[allow(unsafe_code)] // calling a `target_feature` function, as the ensemble's dispatch does
+            // SAFETY: the processor has both features (checked just above).
+            return unsafe { self.integrate_to_avx2(t_end_s) };
+        }
+        self.integrate_segments(t_end_s)
+    }
+
+    /// [`ClosedLoop::integrate_segments`] compiled for AVX2 and FMA.
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2,fma")]
+    fn integrate_to_avx2(&mut self, t_end_s: f64) -> Result<(), SimError> {
+        self.integrate_segments(t_end_s)
+    }
+
+    /// Integrates segment by segment to `t_end_s`, sampling where due; stops
+    /// at the first segment whose end state is not finite, before taking it.
+    #[inline(always)]
+    fn integrate_segments(&mut self, t_end_s: f64) -> Result<(), SimError> {
         while self.time_s < t_end_s {
             let next = self.controller.next_sample_time_s();
-            let segment_end = if next < t_end_s && !is_close(next, t_end_s) {
-                next
-            } else {
+            let segment_end = if self.ends_within_one_segment(t_end_s) {
                 t_end_s
+            } else {
+                next
             };
             let input = PlantInput {
                 rotor_speed_cmd_rad_s: self.held_output().rotor_speed_cmd_rad_s,
@@ -344,5 +391,56 @@ impl ClosedLoop {
             history.samples.push(cl.sample());
         }
         Ok(history)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// What a failed `advance_to` must leave as it was.
+    fn dynamic_state(cl: &ClosedLoop) -> (PlantState, f64, u64, ControllerOutput) {
+        (
+            cl.state,
+            cl.time_s,
+            cl.controller.grid().committed_samples(),
+            *cl.held_output(),
+        )
+    }
+
+    /// A loop that a huge disturbance torque (N m) makes diverge.
+    fn diverging_loop() -> ClosedLoop {
+        let mut cl = ClosedLoop::new(&ClosedLoopConfig::default(), Ambient::NOMINAL).unwrap();
+        cl.set_disturbance(Vector3::zeros(), Vector3::new(1e6, 0.0, 0.0));
+        cl
+    }
+
+    /// Advances `cl` by `step_s`; on failure asserts that the call left the
+    /// loop as it was and returns the time of the last finite state.
+    fn failed_advance(cl: &mut ClosedLoop, step_s: f64) -> Option<f64> {
+        let before = dynamic_state(cl);
+        match cl.advance_to(cl.time_s() + step_s) {
+            Ok(()) => None,
+            Err(SimError::NonFinite { time_s }) => {
+                assert_eq!(dynamic_state(cl), before, "a failed call changed the loop");
+                Some(time_s)
+            }
+            Err(e) => panic!("{e}"),
+        }
+    }
+
+    #[test]
+    fn a_failed_advance_leaves_the_loop_as_it_was() {
+        // Calls of one segment each (no checkpoint is taken)...
+        let mut cl = diverging_loop();
+        let last_finite_s = (0..10_000)
+            .find_map(|_| failed_advance(&mut cl, 1e-3))
+            .expect("the loop diverges");
+        assert!(last_finite_s >= 0.006, "diverged at once: {last_finite_s} s");
+        // ...and one call of ten segments that fails in its sixth (the
+        // checkpoint undoes the five before it).
+        let mut cl = diverging_loop();
+        cl.advance_to(last_finite_s - 0.005).unwrap();
+        assert_eq!(failed_advance(&mut cl, 0.01), Some(last_finite_s));
     }
 }
