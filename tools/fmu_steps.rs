@@ -10,6 +10,7 @@
 //!   pass-through  HexaPassThrough the same way (6 inputs set, 45 outputs got): the FMI layer alone
 //!   core          the same closed loop without FMI (ClosedLoop::advance_to per step)
 //!   derivative    STEPS plant derivatives at the state of the criterion scene (STEP_S unused)
+//!   instantiate   STEPS times fmi2Instantiate + fmi2FreeInstance of HexaAirship (STEP_S unused)
 //! ```
 
 #[path = "../benches/common/fmu_driver.rs"]
@@ -38,7 +39,7 @@ fn main() -> ExitCode {
         _ => None,
     };
     let Some((scene, (steps, step_s))) = parsed else {
-        eprintln!("usage: fmu_steps airship|pass-through|core|derivative STEPS STEP_S");
+        eprintln!("usage: fmu_steps airship|pass-through|core|derivative|instantiate STEPS STEP_S");
         return ExitCode::FAILURE;
     };
     let checksum = match scene {
@@ -50,6 +51,12 @@ fn main() -> ExitCode {
                 cl.advance_to(black_box(k as f64 * step_s)).expect("step");
             }
             cl.state().position().sum()
+        }
+        "instantiate" => {
+            let guid = FmuRun::guid_of::<ClosedLoopFmu>();
+            (0..steps)
+                .map(|_| f64::from(u8::from(FmuRun::instantiate_and_free(black_box(&guid)))))
+                .sum()
         }
         "derivative" => {
             // The state and input of the criterion scene `a_plant_derivative`.
@@ -63,7 +70,7 @@ fn main() -> ExitCode {
                 .sum()
         }
         _ => {
-            eprintln!("fmu_steps: unknown scene {scene} (airship, pass-through, core or derivative)");
+            eprintln!("fmu_steps: unknown scene {scene} (airship, pass-through, core, derivative or instantiate)");
             return ExitCode::FAILURE;
         }
     };

@@ -34,7 +34,7 @@ impl FmuRun {
     /// first `max_inputs` Real inputs (to 0) and read every Real output.
     pub fn start<M: Model>(max_inputs: usize) -> Self {
         let table = M::build_table().expect("table");
-        let guid = CString::new(Fmi2Description::of::<M>(&table).expect("description").guid).expect("guid");
+        let guid = Self::guid_of::<M>();
         let real_scalars = |causality| {
             table
                 .scalars()
@@ -50,26 +50,7 @@ impl FmuRun {
         let mut inputs = real_scalars(Causality::Input);
         inputs.truncate(max_inputs);
         let outputs = real_scalars(Causality::Output);
-        let functions = Fmi2CallbackFunctions {
-            logger: None,
-            allocate_memory: None,
-            free_memory: None,
-            step_finished: None,
-            component_environment: std::ptr::null_mut(),
-        };
-        let name = CString::new("bench").expect("name");
-        // SAFETY: NUL-terminated strings and valid callbacks that outlive the call.
-        let component = unsafe {
-            fmi2Instantiate(
-                name.as_ptr(),
-                FMI2_CO_SIMULATION,
-                guid.as_ptr(),
-                std::ptr::null(),
-                &functions,
-                0,
-                0,
-            )
-        };
+        let component = instantiate(&guid);
         assert!(!component.is_null(), "fmi2Instantiate of {}", M::IDENTIFIER);
         // SAFETY: a live instance.
         unsafe {
@@ -88,6 +69,23 @@ impl FmuRun {
             outputs,
             time_s: 0.0,
         }
+    }
+
+    /// The FMI 2.0 GUID of `M`, as a master reads it from the model description.
+    #[allow(dead_code)] // not every includer of this file uses every function
+    pub fn guid_of<M: Model>() -> CString {
+        let table = M::build_table().expect("table");
+        CString::new(Fmi2Description::of::<M>(&table).expect("description").guid).expect("guid")
+    }
+
+    /// One `fmi2Instantiate` (co-simulation, no logger) of the model `guid`
+    /// names and its `fmi2FreeInstance`; true if the instance was created.
+    #[allow(dead_code)] // not every includer of this file uses every function
+    pub fn instantiate_and_free(guid: &CString) -> bool {
+        let component = instantiate(guid);
+        // SAFETY: null or a live instance, freed once.
+        unsafe { fmi2FreeInstance(component) };
+        !component.is_null()
     }
 
     /// `steps` communication steps of `step_s`: set the inputs, step, get
@@ -121,6 +119,30 @@ impl FmuRun {
             self.time_s = (k + 1) as f64 * step_s;
         }
         self.output_values.iter().sum()
+    }
+}
+
+/// `fmi2Instantiate` in co-simulation with no callbacks: the instance or null.
+fn instantiate(guid: &CString) -> Fmi2Component {
+    let functions = Fmi2CallbackFunctions {
+        logger: None,
+        allocate_memory: None,
+        free_memory: None,
+        step_finished: None,
+        component_environment: std::ptr::null_mut(),
+    };
+    let name = CString::new("bench").expect("name");
+    // SAFETY: NUL-terminated strings and valid callbacks that outlive the call.
+    unsafe {
+        fmi2Instantiate(
+            name.as_ptr(),
+            FMI2_CO_SIMULATION,
+            guid.as_ptr(),
+            std::ptr::null(),
+            &functions,
+            0,
+            0,
+        )
     }
 }
 

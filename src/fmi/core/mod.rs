@@ -6,6 +6,7 @@
 mod exchange;
 mod fmu_state;
 pub mod hash;
+pub mod identity_cache;
 mod instance;
 pub mod logging;
 mod model;

@@ -610,11 +610,16 @@ impl<M: 'static> TableBuilder<M> {
         if let Some(v) = self.variables.iter().find(|v| v.name == name) {
             return (0..v.len as u32).map(|i| v.first_value_reference + i).collect();
         }
+        // An element `base[k]` (k from 1) of an array: found by its base
+        // name and index, instead of formatting every element's name.
+        let Some((base, k)) = name.strip_suffix(']').and_then(|s| s.rsplit_once('[')) else {
+            return Refs::new();
+        };
+        let Ok(k) = k.parse::<usize>() else { return Refs::new() };
         self.variables
             .iter()
-            .flat_map(|v| (0..v.len).map(move |i| (v, i)))
-            .filter(|(v, i)| v.element_name(*i) == name)
-            .map(|(v, i)| v.first_value_reference + i as u32)
+            .filter(|v| v.name == base && (1..=v.len).contains(&k) && v.element_name(k - 1) == name)
+            .map(|v| v.first_value_reference + (k - 1) as u32)
             .collect()
     }
 
@@ -701,6 +706,10 @@ mod tests {
         b.initial_depends(&["y"], &["no_such_thing"]);
         let err = b.build().err().unwrap();
         assert!(err.contains("no_such_thing"), "{err}");
+        for not_an_element in ["x[0]", "x[4]", "x[+1]", "x[]", "k[1]", "x[1", "y[1]]"] {
+            let mut b = toy();
+            assert!(b.refs(not_an_element).is_empty(), "{not_an_element}");
+        }
         let mut b = toy();
         b.depends(&[99], &[3]);
         assert!(b.build().err().unwrap().contains("99"));

@@ -17,9 +17,10 @@ use super::types::*;
 use crate::fmi::c_abi::{
     OwnedStates, StateCalls, guarded, install_panic_hook, panic_message, slice, slice_mut, strings,
 };
+use crate::fmi::core::identity_cache::IdentityCells;
 use crate::fmi::core::logging::CATEGORIES;
 use crate::fmi::core::{Category, CoSimulation, Instance, Logger, ModelState, Session, Status};
-use crate::fmi::models::registry::{Visitor, for_each_instantiable_model};
+use crate::fmi::models::registry::{INSTANTIABLE_MODELS, Visitor, for_each_instantiable_model};
 use std::ffi::{CStr, CString, c_char, c_int};
 use std::panic::catch_unwind;
 use std::sync::Arc;
@@ -137,9 +138,15 @@ pub extern "C" fn fmi2GetVersion() -> *const c_char {
     c"2.0".as_ptr()
 }
 
+/// The FMI 2.0 GUID of each instantiable model, filled on first use (why
+/// this is not mutable state: see [`crate::fmi::core::identity_cache`]).
+static FMI2_GUIDS: IdentityCells<INSTANTIABLE_MODELS> = IdentityCells::new();
+
 /// Finds the model whose FMI 2.0 GUID is `guid` and instantiates it.
 struct Instantiate {
     guid: String,
+    /// Models visited so far: the next one's index in [`FMI2_GUIDS`].
+    visited: usize,
     model_exchange: bool,
     logger: Option<Logger>,
     instance: Option<Box<dyn Instance>>,
@@ -148,20 +155,21 @@ struct Instantiate {
 
 impl Visitor for Instantiate {
     fn visit<M: CoSimulation>(&mut self) {
+        let index = self.visited;
+        self.visited += 1;
         if self.logger.is_none() {
             return;
+        }
+        let guid_of_m = || Ok(Fmi2Description::of::<M>(&M::build_table()?)?.guid);
+        match FMI2_GUIDS.matches(index, &self.guid, guid_of_m) {
+            Ok(true) => {}
+            Ok(false) => return,
+            Err(message) => return self.problems.push(format!("{}: {message}", M::IDENTIFIER)),
         }
         let table = match M::build_table() {
             Ok(table) => table,
             Err(message) => return self.problems.push(format!("{}: {message}", M::IDENTIFIER)),
         };
-        let description = match Fmi2Description::of::<M>(&table) {
-            Ok(d) => d,
-            Err(message) => return self.problems.push(format!("{}: {message}", M::IDENTIFIER)),
-        };
-        if description.guid != self.guid {
-            return;
-        }
         let Some(logger) = self.logger.take() else { return };
         match Session::<M>::new(Arc::new(table), logger) {
             Ok(mut session) => {
@@ -247,6 +255,7 @@ pub unsafe extern "C" fn fmi2Instantiate(
         let guid = unsafe { CStr::from_ptr(fmu_guid) }.to_string_lossy().into_owned();
         let mut finder = Instantiate {
             guid,
+            visited: 0,
             model_exchange: fmu_type == FMI2_MODEL_EXCHANGE,
             logger: Some(logger),
             instance: None,

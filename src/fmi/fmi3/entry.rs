@@ -24,8 +24,9 @@ use super::types::*;
 use crate::fmi::c_abi::{
     OwnedStates, StateCalls, guarded, install_panic_hook, panic_message, slice, slice_mut, strings,
 };
+use crate::fmi::core::identity_cache::IdentityCells;
 use crate::fmi::core::{Category, CoSimulation, Instance, Logger, ModelState, Session, Status};
-use crate::fmi::models::registry::{Visitor, for_each_instantiable_model};
+use crate::fmi::models::registry::{INSTANTIABLE_MODELS, Visitor, for_each_instantiable_model};
 use std::ffi::{CStr, CString, c_char};
 use std::panic::{AssertUnwindSafe, catch_unwind};
 use std::sync::Arc;
@@ -142,9 +143,16 @@ pub extern "C" fn fmi3GetVersion() -> *const c_char {
     c"3.0".as_ptr()
 }
 
+/// The FMI 3.0 instantiation token of each instantiable model, filled on
+/// first use (why this is not mutable state: see
+/// [`crate::fmi::core::identity_cache`]).
+static FMI3_TOKENS: IdentityCells<INSTANTIABLE_MODELS> = IdentityCells::new();
+
 /// Finds the model whose FMI 3.0 instantiation token is `token` and instantiates it.
 struct Instantiate {
     token: String,
+    /// Models visited so far: the next one's index in [`FMI3_TOKENS`].
+    visited: usize,
     model_exchange: bool,
     logger: Option<Logger>,
     found: Option<(Box<dyn Instance>, u32)>,
@@ -153,20 +161,21 @@ struct Instantiate {
 
 impl Visitor for Instantiate {
     fn visit<M: CoSimulation>(&mut self) {
+        let index = self.visited;
+        self.visited += 1;
         if self.logger.is_none() {
             return;
+        }
+        let token_of_m = || Ok(Fmi3Description::of::<M>(&M::build_table()?)?.token);
+        match FMI3_TOKENS.matches(index, &self.token, token_of_m) {
+            Ok(true) => {}
+            Ok(false) => return,
+            Err(message) => return self.problems.push(format!("{}: {message}", M::IDENTIFIER)),
         }
         let table = match M::build_table() {
             Ok(table) => table,
             Err(message) => return self.problems.push(format!("{}: {message}", M::IDENTIFIER)),
         };
-        let description = match Fmi3Description::of::<M>(&table) {
-            Ok(d) => d,
-            Err(message) => return self.problems.push(format!("{}: {message}", M::IDENTIFIER)),
-        };
-        if description.token != self.token {
-            return;
-        }
         let time = time_value_reference(&table);
         let Some(logger) = self.logger.take() else { return };
         match Session::<M>::new(Arc::new(table), logger) {
@@ -247,6 +256,7 @@ unsafe fn instantiate(request: InstanceRequest, refusal: Option<String>) -> Fmi3
         let token = unsafe { CStr::from_ptr(request.token) }.to_string_lossy().into_owned();
         let mut finder = Instantiate {
             token,
+            visited: 0,
             model_exchange: request.model_exchange,
             logger: Some(logger),
             found: None,

@@ -30,6 +30,11 @@ pub fn for_each_bench_model(visitor: &mut impl Visitor) {
     visitor.visit::<PassThroughFmu>();
 }
 
+/// How many models [`for_each_instantiable_model`] visits: the size of the
+/// bindings' GUID caches (see `core::identity_cache`; a model beyond it is
+/// still found, only without the cache).
+pub const INSTANTIABLE_MODELS: usize = 4;
+
 /// Visits every model `fmiInstantiate` can find by GUID: the product models,
 /// then the bench models.
 pub fn for_each_instantiable_model(visitor: &mut impl Visitor) {
@@ -52,6 +57,21 @@ pub fn identifiers() -> Vec<&'static str> {
 
 #[cfg(test)]
 mod tests {
+    use super::*;
+
+    #[test]
+    fn the_guid_caches_have_a_cell_per_instantiable_model() {
+        struct Count(usize);
+        impl Visitor for Count {
+            fn visit<M: CoSimulation>(&mut self) {
+                self.0 += 1;
+            }
+        }
+        let mut count = Count(0);
+        for_each_instantiable_model(&mut count);
+        assert_eq!(count.0, INSTANTIABLE_MODELS);
+    }
+
     #[test]
     fn three_models_with_distinct_identifiers() {
         assert_eq!(
