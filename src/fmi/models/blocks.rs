@@ -1,6 +1,7 @@
 //! Variable blocks shared by the models: Table 1, Table 2, the ambient, the
 //! mission, and the plant's outputs. Each block names its variables once.
 
+use super::attitude_outputs::AttitudeOutputs;
 use crate::control::{ControllerOutput, Leg, Mission, Reference};
 use crate::fmi::core::{RealAttrs, Refs, TableBuilder, Variability};
 use crate::params::{Ambient, ControllerParams, VehicleParams};
@@ -452,8 +453,10 @@ pub fn mission_legs_parameter<M: 'static>(b: &mut TableBuilder<M>, f: Field<M, M
     )
 }
 
-/// What the plant outputs are read from.
-pub type PlantView<M> = fn(&M) -> (&Plant, &PlantState);
+/// What the plant outputs are read from: the plant, its state, and the
+/// memo of the state's attitude outputs (kept fresh by the model's
+/// `refresh_outputs`, see [`AttitudeOutputs`]).
+pub type PlantView<M> = fn(&M) -> (&Plant, &PlantState, &AttitudeOutputs);
 
 /// The plant's outputs: state, attitude, rotor speeds, lift and densities.
 pub fn plant_outputs<M: 'static>(b: &mut TableBuilder<M>, view: PlantView<M>) -> Refs {
@@ -461,6 +464,9 @@ pub fn plant_outputs<M: 'static>(b: &mut TableBuilder<M>, view: PlantView<M>) ->
     // The state by reference: a read copies one value, not the whole state.
     fn state<M>(view: PlantView<M>, m: &M) -> &PlantState {
         view(m).1
+    }
+    fn attitude<M>(view: PlantView<M>, m: &M) -> &AttitudeOutputs {
+        view(m).2
     }
     refs.extend(b.output(
         "r",
@@ -483,7 +489,7 @@ pub fn plant_outputs<M: 'static>(b: &mut TableBuilder<M>, view: PlantView<M>) ->
                 .min(-std::f64::consts::PI)
                 .max(std::f64::consts::PI),
             "Roll angle phi, 1-2-3 Euler sequence",
-            move |m, _| state(view, m).euler().phi,
+            move |m, _| attitude(view, m).euler(state(view, m)).phi,
         ),
     );
     refs.extend(
@@ -495,7 +501,7 @@ pub fn plant_outputs<M: 'static>(b: &mut TableBuilder<M>, view: PlantView<M>) ->
                 .min(-std::f64::consts::PI / 2.0)
                 .max(std::f64::consts::PI / 2.0),
             "Pitch angle theta, 1-2-3 Euler sequence",
-            move |m, _| state(view, m).euler().theta,
+            move |m, _| attitude(view, m).euler(state(view, m)).theta,
         ),
     );
     refs.extend(
@@ -507,7 +513,7 @@ pub fn plant_outputs<M: 'static>(b: &mut TableBuilder<M>, view: PlantView<M>) ->
                 .min(-std::f64::consts::PI)
                 .max(std::f64::consts::PI),
             "Yaw angle psi, 1-2-3 Euler sequence",
-            move |m, _| state(view, m).euler().psi,
+            move |m, _| attitude(view, m).euler(state(view, m)).psi,
         ),
     );
     refs.extend(b.output(
@@ -515,7 +521,7 @@ pub fn plant_outputs<M: 'static>(b: &mut TableBuilder<M>, view: PlantView<M>) ->
         4,
         RealAttrs::unit("1").min(-1.0).max(1.0),
         "Attitude as the body-to-ground unit quaternion (q_x, q_y, q_z, q_w); D^{B/G} = R(q)^T; renormalised to unit length",
-        move |m, i| state(view, m).quaternion().normalize().coords[i],
+        move |m, i| attitude(view, m).unit_quaternion(state(view, m), i),
     ));
     refs.extend(b.output(
         "Omega",

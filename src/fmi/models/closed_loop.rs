@@ -1,6 +1,7 @@
 //! `HexaAirship`: plant + controller + mission in one FMU. The controller
 //! samples at its own period `Ts`, independent of the communication step.
 
+use super::attitude_outputs::AttitudeOutputs;
 use super::blocks::{
     MissionLegs, ambient_parameters, check_integration_step, check_restored_state, check_state, command_outputs,
     controller_parameters, disturbance_inputs, integration_step_parameter, mission_legs_parameter, mission_parameters,
@@ -28,6 +29,9 @@ pub struct ClosedLoopFmu {
     /// Only the disturbance fields are used (the rotor commands come from the controller).
     disturbance: PlantInput,
     running: ClosedLoop,
+    /// The attitude outputs of the running state (a memo, not part of the FMU state).
+    #[serde(skip)]
+    attitude: AttitudeOutputs,
 }
 
 impl Model for ClosedLoopFmu {
@@ -37,7 +41,7 @@ impl Model for ClosedLoopFmu {
 
     fn build_table() -> Result<VariableTable<Self>, String> {
         let mut b = TableBuilder::<Self>::default();
-        let mut outputs = plant_outputs(&mut b, |m| (m.running.plant(), m.running.state()));
+        let mut outputs = plant_outputs(&mut b, |m| (m.running.plant(), m.running.state(), &m.attitude));
         outputs.extend(command_outputs(&mut b, |m| m.running.held_output()));
         outputs.extend(reference_outputs(&mut b, |m| m.running.reference()));
         disturbance_inputs(&mut b, (|m| &m.disturbance, |m| &mut m.disturbance));
@@ -85,6 +89,7 @@ impl Model for ClosedLoopFmu {
             ambient: Ambient::NOMINAL,
             disturbance: PlantInput::uniform(0.0),
             running,
+            attitude: AttitudeOutputs::default(),
         })
     }
 
@@ -118,6 +123,12 @@ impl Model for ClosedLoopFmu {
             .balance()
             .require_hover(self.config.vehicle.omega_max_rad_s)
             .map_err(|e| e.to_string())
+    }
+
+    /// Works the attitude outputs out once for the current state.
+    fn refresh_outputs(&mut self) -> Result<Outcome, String> {
+        self.attitude.refresh(self.running.state());
+        Ok(Outcome::Ok)
     }
 
     fn documentation_html() -> &'static str {

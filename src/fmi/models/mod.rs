@@ -2,6 +2,7 @@
 //! share, the plant-controller connections, the registry that lists them,
 //! and the pass-through baseline the benchmarks fly beside them.
 
+mod attitude_outputs;
 mod blocks;
 mod closed_loop;
 pub mod connections;

@@ -1,5 +1,6 @@
 //! `HexaAirshipPlant`: the plant alone (docs/model.md sections 2-6).
 
+use super::attitude_outputs::AttitudeOutputs;
 use super::blocks::{
     ROTOR_COMMAND_RANGE_RAD_S, ambient_parameters, check_integration_step, check_restored_state, check_state,
     disturbance_inputs, integration_step_parameter, mission_parameters, plant_outputs, vehicle_parameters,
@@ -24,6 +25,9 @@ pub struct PlantFmu {
     plant: Plant,
     state: PlantState,
     input: PlantInput,
+    /// The attitude outputs of `state` (a memo, not part of the FMU state).
+    #[serde(skip)]
+    attitude: AttitudeOutputs,
 }
 
 impl PlantFmu {
@@ -174,7 +178,7 @@ impl Model for PlantFmu {
 
     fn build_table() -> Result<VariableTable<Self>, String> {
         let mut b = TableBuilder::<Self>::default();
-        let outputs = plant_outputs(&mut b, |m| (&m.plant, &m.state));
+        let outputs = plant_outputs(&mut b, |m| (&m.plant, &m.state, &m.attitude));
         let hover = nominal_hover_rad_s()?;
         b.input(
             "omega_cmd",
@@ -220,6 +224,7 @@ impl Model for PlantFmu {
             state: PlantState::at_rest(Vector3::zeros(), 0.0, hover),
             plant,
             input: PlantInput::uniform(hover),
+            attitude: AttitudeOutputs::default(),
         })
     }
 
@@ -247,6 +252,12 @@ impl Model for PlantFmu {
             .map_err(|e| e.to_string())?;
         self.plant = plant;
         Ok(())
+    }
+
+    /// Works the attitude outputs out once for the current state.
+    fn refresh_outputs(&mut self) -> Result<Outcome, String> {
+        self.attitude.refresh(&self.state);
+        Ok(Outcome::Ok)
     }
 
     fn exchange_view(session: &mut Session<Self>) -> Option<&mut dyn ExchangeInstance> {
