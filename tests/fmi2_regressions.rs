@@ -551,3 +551,14 @@ fn regression_b_a_saved_state_in_a_machine_state_of_the_other_interface_is_refus
     let target = instantiate::<PlantFmu>("interface-genuine");
     assert_eq!(restore(&target, &blob), Fmi2Status::Ok, "{:?}", target.errors());
 }
+
+/// The two functions of the standard's state table that take no instance
+/// and may be called in any state (FMI 2.0.4 section 4.2.4) answer the
+/// standard's strings: the platform of the standard headers, the version.
+#[test]
+fn the_functions_without_an_instance_answer_the_standards_strings() {
+    // SAFETY: both return pointers to static NUL-terminated strings.
+    let (platform, version) = unsafe { (CStr::from_ptr(fmi2GetTypesPlatform()), CStr::from_ptr(fmi2GetVersion())) };
+    assert_eq!(platform.to_str(), Ok("default"));
+    assert_eq!(version.to_str(), Ok("2.0"));
+}

@@ -22,6 +22,8 @@
 #     core_step_10ms           the closed loop without FMI, 10 ms per call (10 samples)
 #     fmu_step_10ms            HexaAirship at FMPy's 0.01 s output interval
 #                              (10 controller samples per communication step)
+#     instantiate_free         one fmi2Instantiate + fmi2FreeInstance of HexaAirship
+#                              (the first, which fills the GUID cache, cancels out)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -86,3 +88,4 @@ per_step fmu_step_1ms 10000 airship 0.001
 per_step pass_through_step 10000 pass-through 0.001
 per_step core_step_10ms 1000 core 0.01
 per_step fmu_step_10ms 1000 airship 0.01
+per_step instantiate_free 20 instantiate 0

@@ -1,6 +1,8 @@
 //! Content hashes: FNV-1a, for the FMU state checksum and for the identity of
 //! a model description (its GUID / instantiation token), which is the hash of
 //! the rendered XML itself, so that any change of the file changes it.
+//! The instantiation functions compare a master's GUID with a copy kept per
+//! model after its first use ([`super::identity_cache`]), the same value.
 
 /// FNV-1a, 64 bit.
 pub fn fnv1a64(bytes: &[u8]) -> u64 {

@@ -291,47 +291,92 @@ impl Call {
 }
 
 #[cfg(test)]
+#[allow(clippy::expect_used)]
 mod tests {
     use super::*;
     use ModelState::*;
 
-    /// The co-simulation table as the standard prints it (section 4.2.4),
-    /// transcribed row by row (x = allowed), independently of the masks
-    /// above: columns instantiated, initialization mode, stepComplete,
-    /// stepFailed, terminated, error.
-    const STANDARD: [(&str, &str); 31] = [
-        ("fmi2SetDebugLogging", "xxxxxx"),
-        ("fmi2FreeInstance", "xxxxxx"),
-        ("fmi2SetupExperiment", "x....."),
-        ("fmi2EnterInitializationMode", "x....."),
-        ("fmi2ExitInitializationMode", ".x...."),
-        ("fmi2Terminate", "..xx.."),
-        ("fmi2Reset", "xxxxxx"),
-        ("fmi2GetReal", ".xxxxx"),
-        ("fmi2GetInteger", ".xxxxx"),
-        ("fmi2GetBoolean", ".xxxxx"),
-        ("fmi2GetString", ".xxxxx"),
-        ("fmi2SetReal", "xxx..."),
-        ("fmi2SetInteger", "xxx..."),
-        ("fmi2SetBoolean", "xxx..."),
-        ("fmi2SetString", "xxx..."),
-        ("fmi2GetFMUstate", "xxxxxx"),
-        ("fmi2SetFMUstate", "xxxxxx"),
-        ("fmi2FreeFMUstate", "xxxxxx"),
-        ("fmi2SerializedFMUstateSize", "xxxxxx"),
-        ("fmi2SerializeFMUstate", "xxxxxx"),
-        ("fmi2DeSerializeFMUstate", "xxxxxx"),
-        ("fmi2GetDirectionalDerivative", ".xxxxx"),
-        ("fmi2SetRealInputDerivatives", "xxx..."),
-        ("fmi2GetRealOutputDerivatives", "..xxxx"),
-        ("fmi2DoStep", "..x..."),
-        ("fmi2CancelStep", "......"),
-        ("fmi2GetStatus", "..xxx."),
-        ("fmi2GetRealStatus", "..xxx."),
-        ("fmi2GetIntegerStatus", "..xxx."),
-        ("fmi2GetBooleanStatus", "..xxx."),
-        ("fmi2GetStringStatus", "..xxx."),
+    /// The columns of the standard's co-simulation table (section 4.2.4), in
+    /// its order, and the state of this library's machine each stands for.
+    /// Four have none: `start, end` (no instance exists yet or any more),
+    /// `stepInProgress` (entered only when `fmi2DoStep` returns `fmi2Pending`;
+    /// this FMU's steps are synchronous, `canRunAsynchronuously="false"`,
+    /// and `fmi2DoStep` returns before the step is over), `stepCanceled`
+    /// (entered only by `fmi2CancelStep` from `stepInProgress`) and `fatal`
+    /// (entered only after `fmi2Fatal`, which no function of this library
+    /// returns: a failure leaves the instance in `error`, from which an FMU
+    /// state or a reset recovers it).
+    const COLUMNS: [(&str, Option<ModelState>); 10] = [
+        ("start, end", None),
+        ("instantiated", Some(Instantiated)),
+        ("initialization mode", Some(InitializationMode)),
+        ("stepComplete", Some(StepMode)),
+        ("stepInProgress", None),
+        ("stepFailed", Some(StepFailed)),
+        ("stepCanceled", None),
+        ("terminated", Some(Terminated)),
+        ("error", Some(Error)),
+        ("fatal", None),
     ];
+
+    /// The co-simulation table in full as the standard prints it (FMI 2.0.4
+    /// section 4.2.4), transcribed row by row (x = allowed) in the columns of
+    /// [`COLUMNS`], independently of the masks above: all 34 functions,
+    /// including the three that take no instance.
+    const STANDARD: [(&str, &str); 34] = [
+        ("fmi2GetTypesPlatform", "xxxxxxxxx."),
+        ("fmi2GetVersion", "xxxxxxxxx."),
+        ("fmi2SetDebugLogging", ".xxxxxxxx."),
+        ("fmi2Instantiate", "x........."),
+        ("fmi2FreeInstance", ".xxx.xxxx."),
+        ("fmi2SetupExperiment", ".x........"),
+        ("fmi2EnterInitializationMode", ".x........"),
+        ("fmi2ExitInitializationMode", "..x......."),
+        ("fmi2Terminate", "...x.x...."),
+        ("fmi2Reset", ".xxx.xxxx."),
+        ("fmi2GetReal", "..xx.xxxx."),
+        ("fmi2GetInteger", "..xx.xxxx."),
+        ("fmi2GetBoolean", "..xx.xxxx."),
+        ("fmi2GetString", "..xx.xxxx."),
+        ("fmi2SetReal", ".xxx......"),
+        ("fmi2SetInteger", ".xxx......"),
+        ("fmi2SetBoolean", ".xxx......"),
+        ("fmi2SetString", ".xxx......"),
+        ("fmi2GetFMUstate", ".xxx.xxxx."),
+        ("fmi2SetFMUstate", ".xxx.xxxx."),
+        ("fmi2FreeFMUstate", ".xxx.xxxx."),
+        ("fmi2SerializedFMUstateSize", ".xxx.xxxx."),
+        ("fmi2SerializeFMUstate", ".xxx.xxxx."),
+        ("fmi2DeSerializeFMUstate", ".xxx.xxxx."),
+        ("fmi2GetDirectionalDerivative", "..xx.xxxx."),
+        ("fmi2SetRealInputDerivatives", ".xxx......"),
+        ("fmi2GetRealOutputDerivatives", "...x.xxxx."),
+        ("fmi2DoStep", "...x......"),
+        ("fmi2CancelStep", "....x....."),
+        ("fmi2GetStatus", "...xxx.x.."),
+        ("fmi2GetRealStatus", "...xxx.x.."),
+        ("fmi2GetIntegerStatus", "...xxx.x.."),
+        ("fmi2GetBooleanStatus", "...xxx.x.."),
+        ("fmi2GetStringStatus", "...xxx.x.."),
+    ];
+
+    /// Every state of this library's machine.
+    const EVERY_STATE: [ModelState; 8] = [
+        Instantiated,
+        InitializationMode,
+        EventMode,
+        ContinuousTimeMode,
+        StepMode,
+        StepFailed,
+        Terminated,
+        Error,
+    ];
+
+    /// The functions that take no instance: callable whatever state any
+    /// instance is in (`fmi2GetTypesPlatform`, `fmi2GetVersion`), or only
+    /// where no instance exists yet, because they create one
+    /// (`fmi2Instantiate`, whose new instance starts in `instantiated`).
+    const WITHOUT_INSTANCE: [&str; 3] = ["fmi2GetTypesPlatform", "fmi2GetVersion", "fmi2Instantiate"];
 
     /// The model-exchange table as the standard prints it (section 3.2.3),
     /// transcribed the same way: columns instantiated, initialization mode,
@@ -388,20 +433,78 @@ mod tests {
         pairs
     }
 
+    /// Every one of the 340 (function, state) pairs of the standard's
+    /// co-simulation table: the 186 of the 31 instance functions in the six
+    /// states the machine has are its masks' answers; the 31 in `start, end`
+    /// are refusals (no instance); the 30 of the functions without an
+    /// instance follow from what they are; the 93 of the instance functions
+    /// and the 9 of the others in `stepInProgress`, `stepCanceled` and `fatal`
+    /// are states an instance of this library never enters (see
+    /// [`COLUMNS`]), and a function the standard allows only there has no
+    /// state at all here.
     #[test]
     fn every_pair_matches_the_standards_co_simulation_table() {
-        let states = [
-            Instantiated,
-            InitializationMode,
-            StepMode,
-            StepFailed,
-            Terminated,
-            Error,
-        ];
-        assert_eq!(
-            check(&Call::CO_SIMULATION, &STANDARD, states, [EventMode, ContinuousTimeMode]),
-            186
+        let (mut masked, mut no_instance, mut without_instance, mut never_entered) = (0, 0, 0, 0);
+        let mut instance_functions = Call::CO_SIMULATION.iter();
+        for (name, row) in STANDARD {
+            assert_eq!(row.len(), COLUMNS.len(), "{name}");
+            let marks: Vec<bool> = row.chars().map(|c| c == 'x').collect();
+            if WITHOUT_INSTANCE.contains(&name) {
+                // Neither needs nor finds an instance: fmi2GetTypesPlatform and
+                // fmi2GetVersion answer in every state an instance can be in
+                // and with none; fmi2Instantiate only starts a new one.
+                let answers_everywhere = name != "fmi2Instantiate";
+                for ((column, state), allowed) in COLUMNS.iter().zip(&marks) {
+                    if column == &"start, end" || state.is_some() {
+                        let expected = answers_everywhere || column == &"start, end";
+                        assert_eq!(*allowed, expected, "{name} in {column}");
+                        without_instance += 1;
+                    } else {
+                        never_entered += 1;
+                    }
+                }
+                continue;
+            }
+            let call = instance_functions.next().expect("31 instance functions");
+            assert_eq!(call.name(), name, "the standard's order");
+            for ((column, state), allowed) in COLUMNS.iter().zip(&marks) {
+                match state {
+                    Some(state) => {
+                        assert_eq!(call.allowed_in(*state), *allowed, "{name} in {column}");
+                        masked += 1;
+                    }
+                    None if *column == "start, end" => {
+                        assert!(!allowed, "{name} needs an instance");
+                        no_instance += 1;
+                    }
+                    None => never_entered += 1,
+                }
+            }
+            // Allowed only in states never entered (fmi2CancelStep): allowed nowhere.
+            let in_entered_states = COLUMNS.iter().zip(&marks).any(|((_, s), x)| *x && s.is_some());
+            if !in_entered_states {
+                assert!(
+                    EVERY_STATE.iter().all(|s| !call.allowed_in(*s)),
+                    "{name} is allowed only in states this FMU never enters"
+                );
+            }
+            // A co-simulation function is never allowed in the model-exchange states.
+            if call.interface() != Interface::Both {
+                assert!(
+                    !call.allowed_in(EventMode) && !call.allowed_in(ContinuousTimeMode),
+                    "{name}"
+                );
+            }
+        }
+        assert!(
+            instance_functions.next().is_none(),
+            "every instance function has its row"
         );
+        assert_eq!(
+            (masked, no_instance, without_instance, never_entered),
+            (31 * 6, 31, 3 * 7, 34 * 3)
+        );
+        assert_eq!(masked + no_instance + without_instance + never_entered, 340);
         assert!(
             Call::CO_SIMULATION
                 .iter()

@@ -1,8 +1,9 @@
-//! The plant's attitude outputs (1-2-3 Euler angles `phi`, `theta`, `psi`
-//! and the renormalised quaternion `q`), worked out once per state instead
-//! of once per value read: a master reading the seven values after a step
-//! would otherwise convert the quaternion to the attitude matrix and the
-//! Euler angles three times (six `atan2`) and renormalise it four times.
+//! The plant's attitude outputs (the 1-2-3 Euler angles `phi`, `theta`,
+//! `psi` and the renormalised quaternion `q`, docs/model.md section 1),
+//! worked out once per state instead of once per value read: a master
+//! reading the seven values after a step would otherwise convert the
+//! quaternion to the attitude matrix and the Euler angles three times and
+//! renormalise it four times.
 //!
 //! The memo is keyed by the bits of the state's quaternion, the only input
 //! of these outputs, so a value read from it is bit-identical to the value
