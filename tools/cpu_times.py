@@ -25,8 +25,9 @@ SCENES: list[tuple[str, str, list[str], int]] = [
     ("closed-loop step, 1 ms", "ns", ["core"], 150_000),
     ("FMU step through the C ABI, 1 ms", "ns", ["airship"], 150_000),
     ("pass-through FMU step, 1 ms", "ns", ["pass-through"], 150_000),
+    ("fmi2Instantiate + fmi2FreeInstance", "ns", ["instantiate"], 2_000),
 ]
-STEP_ARGUMENT = {"derivative": "0"}
+STEP_ARGUMENT = {"derivative": "0", "instantiate": "0"}
 
 
 def cpu_seconds(command: list[str]) -> float:
