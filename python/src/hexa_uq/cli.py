@@ -6,7 +6,7 @@ import argparse
 import os
 import sys
 from collections.abc import Callable, Sequence
-from contextlib import AbstractContextManager
+from contextlib import AbstractContextManager, nullcontext
 from functools import partial
 from pathlib import Path
 from typing import Any
@@ -62,6 +62,13 @@ def add_cluster_options(parser: argparse.ArgumentParser) -> None:
     )
     parser.add_argument("--scheduler", default=None, help="address of an existing Dask scheduler, e.g. tcp://host:8786")
     parser.add_argument("--restart", action="store_true", help="discard samples already in --out and fly all again")
+    parser.add_argument(
+        "--chunk",
+        type=int,
+        default=None,
+        help="--mode ensemble: samples per FMU instance and Dask task (default: spread over the workers, "
+        "at most what fits in 512 MiB of records)",
+    )
 
 
 def parser() -> argparse.ArgumentParser:
@@ -108,10 +115,15 @@ def settings_from(args: argparse.Namespace, signal_names: tuple[str, ...]) -> Ru
 
 
 def client_factory(args: argparse.Namespace) -> Callable[[], AbstractContextManager[Any]]:
+    """Dask, unless the ensemble mode runs on this machine alone: its FMU
+    spreads the vehicles over the cores itself, so it flies in this process
+    (no cluster to start) unless --workers or --scheduler asks for Dask."""
     from .cluster import connect
 
     if args.workers is not None and args.workers < 1:
         raise ValueError("--workers must be at least 1")
+    if args.mode == "ensemble" and args.workers is None and args.scheduler is None:
+        return partial(nullcontext, None)
     return partial(connect, args.workers, args.scheduler)
 
 
@@ -125,7 +137,7 @@ def run_mc(args: argparse.Namespace) -> None:
         source = {"sampler": args.sampler, "n": args.n, "seed": args.seed, "T_range_K": args.T_range}
         source["p_range_Pa"] = args.p_range
         design = Design(tuple(draw(args.sampler, args.n, args.seed, box)), source)
-    plan = StudyPlan(settings_from(args, signals.STUDY), design, args.fmu_dir or default_fmu_dir())
+    plan = StudyPlan(settings_from(args, signals.STUDY), design, args.fmu_dir or default_fmu_dir(), args.chunk)
     run = run_study(plan, args.out, client_factory(args), restart=args.restart)
     summary = run.results.summary
     print(

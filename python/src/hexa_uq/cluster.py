@@ -1,6 +1,8 @@
 """Flying samples on Dask. A worker plugin carries the FMU archives to each
 worker (no shared file system needed), extracts them once there, and keeps a
-pool of runners per run settings that fly one sample after another."""
+pool of runners per run settings that fly one task after another: a sample,
+or for a chunked mode (the ensemble) a chunk of samples. Without a client
+the same plugin flies the chunks in this process."""
 
 from __future__ import annotations
 
@@ -12,21 +14,22 @@ import shutil
 import tempfile
 import threading
 import time
-from collections.abc import Iterator, Mapping, Sequence
+from collections.abc import Callable, Iterator, Mapping, Sequence
 from contextlib import contextmanager
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any, cast
+from typing import Any, TypeVar, cast
 
 from distributed import Client, LocalCluster, WorkerPlugin, as_completed, get_worker
 from distributed.scheduler import KilledWorker
 
 from .flight import FAILED, Flight, RunSettings, Sample
 from .fmu import FmuArchive
-from .modes import MODES, SampleRunner
+from .modes import MODES, SampleRunner, fly_chunk
 from .store import encode
 
 PLUGIN_PREFIX = "hexa-uq-fmus-"
+T = TypeVar("T")
 
 
 def default_workers() -> int:
@@ -77,18 +80,21 @@ class FmuPlugin(WorkerPlugin):
         """FMU archives extracted and runners built on this worker (reuse shows as small numbers)."""
         return {"archives": len(self._fmus), "runners": len(self._all)}
 
-    def fly(self, settings: RunSettings, sample: Sample) -> Flight:
+    def fly(self, settings: RunSettings, samples: Sequence[Sample]) -> list[Flight]:
+        """Fly a chunk of samples (one, unless the mode is chunked) on a borrowed runner."""
         runner = self._borrow(settings)
         started = time.perf_counter()
         try:
-            flight = runner.fly(sample)
+            flights = fly_chunk(runner, samples)
         except Exception as e:  # a bug here must not end the study: record it
-            flight = Flight(sample, FAILED, f"{type(e).__name__}: {e}")
+            flights = [Flight(sample, FAILED, f"{type(e).__name__}: {e}") for sample in samples]
         finally:
             self._idle[settings].put(runner)
-        flight.elapsed_s = time.perf_counter() - started
-        flight.flown_at_s = time.time()
-        return flight
+        share = (time.perf_counter() - started) / max(1, len(samples))
+        landed_at = time.time()
+        for flight in flights:
+            flight.elapsed_s, flight.flown_at_s = share, landed_at
+        return flights
 
     def teardown(self, worker: Any = None) -> None:
         for runner in self._all:
@@ -108,11 +114,25 @@ class Landed:
     payload: bytes
 
 
-def fly_on_worker(plugin_name: str, settings: RunSettings, sample: Sample) -> Landed:
-    """The Dask task: fly one sample with the worker's runner pool."""
+def landed(flight: Flight) -> Landed:
+    """What a study keeps of a flight (the default `finish`)."""
+    return Landed(flight.sample, flight.status, encode(flight))
+
+
+def fly_on_worker(
+    plugin_name: str, settings: RunSettings, samples: Sequence[Sample], finish: Callable[[Flight], T]
+) -> list[T]:
+    """The Dask task: fly a chunk of samples with the worker's runner pool and
+    reduce each flight there with `finish` (a module-level function: it is pickled)."""
     plugin = cast(FmuPlugin, get_worker().plugins[plugin_name])
-    flight = plugin.fly(settings, sample)
-    return Landed(sample, flight.status, encode(flight))
+    return [finish(flight) for flight in plugin.fly(settings, samples)]
+
+
+def chunks(samples: Sequence[Sample], size: int) -> list[Sequence[Sample]]:
+    """`samples` in consecutive chunks of `size` (the last may be shorter)."""
+    if size < 1:
+        raise ValueError(f"the chunk size must be at least 1, not {size}")
+    return [samples[k : k + size] for k in range(0, len(samples), size)]
 
 
 @contextmanager
@@ -139,19 +159,52 @@ def connect(workers: int | None, scheduler: str | None) -> Iterator[Client]:
         yield client
 
 
-def fly(client: Client, fmus: Mapping[str, Path], settings: RunSettings, samples: Sequence[Sample]) -> Iterator[Landed]:
-    """Fly `samples` on the cluster; yield each as it lands."""
+def plugin_for(fmus: Mapping[str, Path]) -> FmuPlugin:
     directories = {path.parent for path in fmus.values()}
     beside = {p.name: p.read_bytes() for d in directories for p in [d / "connections.json"] if p.exists()}
-    plugin = FmuPlugin({model: path.read_bytes() for model, path in fmus.items()}, beside)
+    return FmuPlugin({model: path.read_bytes() for model, path in fmus.items()}, beside)
+
+
+def fly(
+    client: Client | None,
+    fmus: Mapping[str, Path],
+    settings: RunSettings,
+    samples: Sequence[Sample],
+    finish: Callable[[Flight], T],
+    *,
+    chunk: int = 1,
+) -> Iterator[T]:
+    """Fly `samples` in chunks of `chunk` on the cluster (in this process if
+    `client` is None); yield each flight, reduced by `finish`, as it lands."""
+    plugin = plugin_for(fmus)
+    if client is None:
+        yield from fly_here(plugin, settings, chunks(samples, chunk), finish)
+        return
     client.register_plugin(plugin, name=plugin.name)
-    futures = {client.submit(fly_on_worker, plugin.name, settings, sample, pure=False): sample for sample in samples}
+    futures = {
+        client.submit(fly_on_worker, plugin.name, settings, part, finish, pure=False): part
+        for part in chunks(samples, chunk)
+    }
     for future in as_completed(futures):
         try:
-            landed: Landed = future.result()
+            done: list[T] = future.result()
         except KilledWorker as e:
-            lost = Flight(futures[future], FAILED, f"every worker that flew this sample died ({e})")
-            lost.flown_at_s = time.time()
-            landed = Landed(lost.sample, lost.status, encode(lost))
+            lost = [Flight(s, FAILED, f"every worker that flew this sample died ({e})") for s in futures[future]]
+            for flight in lost:
+                flight.flown_at_s = time.time()
+            done = [finish(flight) for flight in lost]
         future.release()
-        yield landed
+        yield from done
+
+
+def fly_here(
+    plugin: FmuPlugin, settings: RunSettings, parts: Sequence[Sequence[Sample]], finish: Callable[[Flight], T]
+) -> Iterator[T]:
+    """The chunks flown one after another in this process (the ensemble FMU
+    spreads each over the cores itself)."""
+    plugin.setup()
+    try:
+        for part in parts:
+            yield from (finish(flight) for flight in plugin.fly(settings, part))
+    finally:
+        plugin.teardown()

@@ -26,6 +26,9 @@ from fmpy.fmi2 import (
 
 PLANT, CONTROLLER, CLOSED_LOOP = "HexaAirshipPlant", "HexaAirshipController", "HexaAirship"
 MODELS = (PLANT, CONTROLLER, CLOSED_LOOP)
+# N vehicles in one instance; FMI 3.0 only, so it lives in target/fmu/fmi3/.
+ENSEMBLE = "HexaAirshipEnsemble"
+FMI3_ONLY = {ENSEMBLE: "fmi3"}
 # fmi2Status values.
 FMI_OK, FMI_WARNING, FMI_DISCARD, FMI_ERROR, FMI_FATAL = 0, 1, 2, 3, 4
 
@@ -45,7 +48,9 @@ def default_fmu_dir() -> Path:
 
 
 def fmu_path(model: str, fmu_dir: Path | None = None) -> Path:
-    return (fmu_dir if fmu_dir is not None else default_fmu_dir()) / f"{model}.fmu"
+    """Where `make fmus` writes `model` under `fmu_dir` (FMI 3.0-only models in its fmi3/)."""
+    directory = fmu_dir if fmu_dir is not None else default_fmu_dir()
+    return directory / FMI3_ONLY.get(model, "") / f"{model}.fmu"
 
 
 class FmuArchive:

@@ -17,7 +17,9 @@ from tqdm import tqdm
 
 from . import outputs
 from .cluster import fly
+from .cluster import landed as encoded
 from .cosim import RECOMMENDED_STEP_S, STABLE_STEP_LIMIT_S, steps_per_output
+from .ensemble import MEASURED_REFUSAL, default_chunk
 from .flight import CONTROLLER_MEASURED, CONTROLLER_NOMINAL, RunSettings, Sample
 from .fmu import FmuArchive, fmu_path
 from .modes import MODES
@@ -39,6 +41,7 @@ class StudyPlan:
     settings: RunSettings
     design: Design
     fmu_dir: Path
+    chunk: int | None = None  # samples per task of a chunked mode (None: `chunk_size` decides); not in the plan
 
     def fmu_files(self) -> dict[str, Path]:
         return {model: fmu_path(model, self.fmu_dir) for model in MODES[self.settings.mode].models}
@@ -50,6 +53,8 @@ def check_settings(settings: RunSettings) -> None:
         raise ValueError(f"unknown mode {settings.mode!r}; choose one of {', '.join(MODES)}")
     if settings.controller_ambient not in (CONTROLLER_NOMINAL, CONTROLLER_MEASURED):
         raise ValueError(f"--controller-ambient must be {CONTROLLER_NOMINAL} or {CONTROLLER_MEASURED}")
+    if settings.mode == "ensemble" and settings.controller_ambient == CONTROLLER_MEASURED:
+        raise ValueError(MEASURED_REFUSAL)
     if settings.mode == "cosim":
         if not (math.isfinite(settings.step_s) and settings.step_s > 0.0):
             raise ValueError(f"--step must be a positive number of seconds, not {settings.step_s}")
@@ -88,7 +93,8 @@ def run_study(
     say: Callable[[str], None] = print,
 ) -> StudyRun:
     """Fly what `directory` lacks of `plan` on the client `client_factory()`
-    gives (a context manager), then write the outputs."""
+    gives (a context manager; a client of None flies in this process), then
+    write the outputs."""
     check_settings(plan.settings)
     files = plan.fmu_files()
     for path in files.values():
@@ -150,12 +156,29 @@ class Stopwatch:
         return time.perf_counter() - self._start
 
 
+def workers_of(client: Client | None) -> int:
+    return 1 if client is None else max(1, len(client.scheduler_info()["workers"]))
+
+
+def chunk_size(settings: RunSettings, samples: int, workers: int, requested: int | None = None) -> int:
+    """Samples per task: 1 unless the mode is chunked; then `requested`, or
+    the samples spread evenly over the workers within the memory bound of a chunk."""
+    if not MODES[settings.mode].chunked:
+        return 1
+    if requested is not None:
+        if requested < 1:
+            raise ValueError(f"--chunk must be at least 1, not {requested}")
+        return requested
+    return max(1, min(default_chunk(settings), math.ceil(samples / workers)))
+
+
 def fly_and_save(
-    client: Client, plan: StudyPlan, files: dict[str, Path], todo: Sequence[Sample], store: StudyStore
+    client: Client | None, plan: StudyPlan, files: dict[str, Path], todo: Sequence[Sample], store: StudyStore
 ) -> None:
+    chunk = chunk_size(plan.settings, len(todo), workers_of(client), plan.chunk)
     # tqdm shows samples done, rate and ETA on a terminal and stays quiet elsewhere.
     with tqdm(total=len(todo), unit="sample", disable=None, desc="flying") as bar:
-        for landed in fly(client, files, plan.settings, todo):
+        for landed in fly(client, files, plan.settings, todo, encoded, chunk=chunk):
             store.save_encoded(landed.sample.index, landed.payload)
             bar.update()
 

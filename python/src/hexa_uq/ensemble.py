@@ -1,0 +1,300 @@
+"""Ensemble mode: `HexaAirshipEnsemble.fmu` (FMI 3.0 co-simulation) flies a
+chunk of samples as N vehicles of one instance, N set in Configuration Mode,
+each vehicle's (T, p) an element of the arrays `T_amb`, `p_amb`. Each sample
+comes back as the closed-loop mode's record: the same signals at the same
+instants (the FMU gives each vehicle the bits of HexaAirship.fmu at its
+ambient), so the store, the statistics and the report need no change.
+
+The vehicles share one controller, whose design ambient is the shared
+`T_nom`, `p_nom`: a controller told each sample's own ambient
+(`--controller-ambient measured`) cannot be flown this way. The mission's
+reference rbar(t) is the same for every vehicle and is not an output of the
+ensemble: it is recorded once, from HexaAirship.fmu (a reference flight at
+the nominal ambient), and copied into every sample's record."""
+
+from __future__ import annotations
+
+import ctypes
+import math
+import re
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+from numpy.typing import NDArray
+
+from .closed_loop import ClosedLoopRunner
+from .flight import (
+    CONTROLLER_MEASURED,
+    DIVERGED,
+    FAILED,
+    OK,
+    REJECTED,
+    Ambient,
+    Flight,
+    RunSettings,
+    Sample,
+)
+from .fmu import CLOSED_LOOP, ENSEMBLE, FMI_DISCARD, FMI_WARNING, FmuArchive
+from .fmu3 import Fmu3, value_references
+
+SIZE = "N"  # the structural parameter: vehicles in the instance
+AMBIENT = ("T_amb", "p_amb")  # K, Pa: one element per vehicle
+STATUS = "diverged"  # Boolean[N]: true once the vehicle stopped
+NOMINAL_AMBIENT = Ambient(293.15, 101325.0)  # where the reference flight flies (its r_ref does not depend on it)
+MEASURED_REFUSAL = (
+    "--mode ensemble cannot fly --controller-ambient measured: the vehicles of HexaAirshipEnsemble.fmu share "
+    "one controller and so one assumed ambient (T_nom, p_nom). Use --mode closed-loop for that study."
+)
+_ELEMENT = re.compile(r"^(?P<name>[^\[\]]+)(\[(?P<index>\d+)\])?$")
+
+
+def element_of(signal: str) -> tuple[str, int]:
+    """'r[2]' -> ('r', 1); 'phi' -> ('phi', 0): the array and the 0-based element in a vehicle's row."""
+    match = _ELEMENT.match(signal)
+    if match is None:
+        raise ValueError(f"cannot read {signal!r} as an array element")
+    index = match["index"]
+    return match["name"], int(index) - 1 if index is not None else 0
+
+
+def per_vehicle_width(variable: Any, size_vr: int) -> int:
+    """Elements of one vehicle in an array variable whose first dimension is N."""
+    dimensions = variable.dimensions
+    if not dimensions or dimensions[0].valueReference != size_vr:
+        raise ValueError(f"{variable.name} is not an array over the vehicles (first dimension N)")
+    return math.prod(int(d.start) for d in dimensions[1:]) if len(dimensions) > 1 else 1
+
+
+@dataclass(frozen=True)
+class OutputLayout:
+    """Where each recorded signal is in the values one fmi3GetFloat64 call
+    returns for the `arrays` (each [N, width], row-major, back to back)."""
+
+    arrays: tuple[str, ...]  # the output arrays read, in call order
+    widths: tuple[int, ...]  # elements per vehicle of each
+    from_fmu: tuple[tuple[int, str, int], ...]  # (column in the record, array, element)
+    from_reference: tuple[int, ...]  # columns of the record that are the shared reference
+
+    @staticmethod
+    def of(archive: FmuArchive, signals: Sequence[str], reference: Sequence[str]) -> OutputLayout:
+        variables = {v.name: v for v in archive.description.modelVariables}
+        size_vr = archive.value_references[SIZE]
+        arrays: list[str] = []
+        from_fmu, from_reference = [], []
+        for column, signal in enumerate(signals):
+            name, element = element_of(signal)
+            if name in variables and variables[name].causality == "output":
+                if name not in arrays:
+                    arrays.append(name)
+                from_fmu.append((column, name, element))
+            elif signal in reference:
+                from_reference.append(column)
+            else:
+                raise ValueError(f"{archive.model} has no output {signal!r}")
+        widths = tuple(per_vehicle_width(variables[a], size_vr) for a in arrays)
+        return OutputLayout(tuple(arrays), widths, tuple(from_fmu), tuple(from_reference))
+
+    def values(self, vehicles: int) -> int:
+        """nValues of the fmi3GetFloat64 call for `vehicles` vehicles."""
+        return vehicles * sum(self.widths)
+
+    def gather(self, vehicles: int) -> NDArray[np.intp]:
+        """`index[i, j]`: where vehicle i's j-th FMU signal is in the call's values."""
+        offsets = np.cumsum([0, *(vehicles * w for w in self.widths)])
+        start = {a: (int(offsets[k]), self.widths[k]) for k, a in enumerate(self.arrays)}
+        index = np.empty((vehicles, len(self.from_fmu)), dtype=np.intp)
+        for j, (_, array, element) in enumerate(self.from_fmu):
+            offset, width = start[array]
+            index[:, j] = offset + np.arange(vehicles) * width + element
+        return index
+
+
+def declared_range(archive: FmuArchive, name: str) -> tuple[float, float]:
+    variable = next(v for v in archive.description.modelVariables if v.name == name)
+    low = float(variable.min) if variable.min is not None else -math.inf
+    high = float(variable.max) if variable.max is not None else math.inf
+    return low, high
+
+
+def out_of_range(archive: FmuArchive, ambient: Ambient) -> str | None:
+    """Why the FMU would refuse this sample's ambient (by its declared ranges), or None."""
+    for name, value in zip(AMBIENT, (ambient.temperature_k, ambient.pressure_pa), strict=True):
+        low, high = declared_range(archive, name)
+        if not low <= value <= high:  # NaN fails too
+            return f"{name} = {value!r} is outside the declared range [{low:g}, {high:g}] of {archive.model}"
+    return None
+
+
+@dataclass(frozen=True)
+class ChunkOutcome:
+    """What an ensemble run gives: the records and, per vehicle, where it stopped."""
+
+    histories: NDArray[np.float64]  # [vehicle, instant, signal]
+    diverged_at_s: list[float | None]  # the end of the step in which the vehicle diverged
+    messages: list[str]  # the FMU's warnings during the run
+
+
+def flights_of(samples: Sequence[Sample], outcome: ChunkOutcome) -> list[Flight]:
+    """One record per vehicle: a vehicle that diverged is a failed sample
+    (status `diverged`, the time and the FMU's words), the others complete."""
+    flights = []
+    for vehicle, sample in enumerate(samples):
+        stopped = outcome.diverged_at_s[vehicle]
+        if stopped is None:
+            flights.append(Flight(sample, OK, history=np.ascontiguousarray(outcome.histories[vehicle])))
+            continue
+        said = [m for m in outcome.messages if re.search(rf"\b{vehicle}\b", m)]
+        detail = f": {'; '.join(said)}" if said else ""
+        where = f"vehicle {vehicle} of {len(samples)} in its ensemble chunk"
+        flights.append(Flight(sample, DIVERGED, f"{where} diverged by t = {stopped:.2f} s{detail}"))
+    return flights
+
+
+class EnsembleRunner:
+    """Flies chunks of samples, one FMI 3.0 instance reused from chunk to chunk
+    (fmi3Reset, then N again in Configuration Mode)."""
+
+    def __init__(self, fmus: Mapping[str, FmuArchive], settings: RunSettings) -> None:
+        if settings.controller_ambient == CONTROLLER_MEASURED:
+            raise ValueError(MEASURED_REFUSAL)
+        self.settings = settings
+        self._archive = fmus[ENSEMBLE]
+        self._closed_loop = fmus[CLOSED_LOOP]
+        from .signals import REFERENCE
+
+        self._reference_names = tuple(s for s in settings.signals if s in REFERENCE)
+        self._layout = OutputLayout.of(self._archive, settings.signals, REFERENCE)
+        self._reference: NDArray[np.float64] | None = None
+        self._fmu: Fmu3 | None = None
+
+    def reference(self) -> NDArray[np.float64]:
+        """rbar(t) at every output instant, from one HexaAirship.fmu flight (once per runner)."""
+        if self._reference is None:
+            if not self._reference_names:
+                self._reference = np.empty((self.settings.timing.outputs, 0))
+            else:
+                settings = RunSettings(CLOSED_LOOP, self._reference_names, self.settings.timing)
+                runner = ClosedLoopRunner({CLOSED_LOOP: self._closed_loop}, settings)
+                try:
+                    flight = runner.fly(Sample(-1, NOMINAL_AMBIENT))
+                finally:
+                    runner.close()
+                if flight.history is None:
+                    raise RuntimeError(f"the reference flight of HexaAirship.fmu failed: {flight.message}")
+                self._reference = flight.history
+        return self._reference
+
+    def fly(self, sample: Sample) -> Flight:
+        return self.fly_chunk([sample])[0]
+
+    def fly_chunk(self, samples: Sequence[Sample]) -> list[Flight]:
+        """Every sample of `samples`, in order; those whose ambient is out of
+        the FMU's declared ranges are rejected alone, the others fly together."""
+        refused = {s.index: out_of_range(self._archive, s.ambient) for s in samples}
+        admitted = [s for s in samples if refused[s.index] is None]
+        flown: dict[int, Flight] = {}
+        if admitted:
+            try:
+                outcome = self._run(admitted)
+            except EnsembleFailure as failure:
+                flown = {s.index: Flight(s, failure.status, str(failure)) for s in admitted}
+            else:
+                flown = {f.sample.index: f for f in flights_of(admitted, outcome)}
+        return [flown.get(s.index) or Flight(s, REJECTED, refused[s.index] or "") for s in samples]
+
+    def _instance(self) -> Fmu3:
+        if self._fmu is not None and self._fmu.reset():
+            self._fmu.messages.clear()
+            return self._fmu
+        if self._fmu is not None:
+            self._fmu.free()
+        self._fmu = Fmu3(self._archive, "hexa-uq-ensemble")
+        return self._fmu
+
+    def _run(self, samples: Sequence[Sample]) -> ChunkOutcome:
+        reference = self.reference()
+        fmu = self._instance()
+        n = len(samples)
+        try:
+            fmu.configure_uint64(SIZE, n)
+            temperatures = [s.ambient.temperature_k for s in samples]
+            pressures = [s.ambient.pressure_pa for s in samples]
+            fmu.slave.setFloat64([fmu.vr[a] for a in AMBIENT], temperatures + pressures)
+            fmu.slave.enterInitializationMode(startTime=0.0)
+            fmu.slave.exitInitializationMode()
+        except Exception as e:
+            raise EnsembleFailure(REJECTED, "setting up the ensemble", fmu.problems(), e) from e
+        records, diverged_at = self._record(fmu, n)
+        try:
+            fmu.slave.terminate()
+        except Exception as e:
+            raise EnsembleFailure(FAILED, "fmi3Terminate", fmu.problems(), e) from e
+        layout = self._layout
+        histories = np.empty((n, self.settings.timing.outputs, len(self.settings.signals)))
+        gathered = records[:, layout.gather(n)]  # [instant, vehicle, FMU signal]
+        histories[:, :, [c for c, _, _ in layout.from_fmu]] = gathered.transpose(1, 0, 2)
+        histories[:, :, list(layout.from_reference)] = reference[np.newaxis, :, :]
+        return ChunkOutcome(histories, diverged_at, fmu.warnings())
+
+    def _record(self, fmu: Fmu3, n: int) -> tuple[NDArray[np.float64], list[float | None]]:
+        """Step through the mission, reading the outputs after every step."""
+        timing, layout = self.settings.timing, self._layout
+        count = layout.values(n)
+        records = np.empty((timing.outputs, count), dtype=np.float64)
+        base, row_bytes = records.ctypes.data, records.strides[0]
+        vrs = value_references([fmu.vr[a] for a in layout.arrays])
+        status_vr = value_references([fmu.vr[STATUS]])
+        stopped = (ctypes.c_bool * n)()
+        diverged_at: list[float | None] = [None] * n
+        get, step, instance, dt = fmu.get_float64, fmu.step, fmu.instance, timing.output_interval_s
+        if (status := get(instance, vrs, len(vrs), base, count)) > FMI_WARNING:
+            raise EnsembleFailure(FAILED, f"fmi3GetFloat64 returned {status}", fmu.problems())
+        for k in range(1, timing.outputs):
+            status = step((k - 1) * dt, dt)
+            if status > FMI_WARNING:
+                kind = DIVERGED if status == FMI_DISCARD else FAILED
+                raise EnsembleFailure(kind, f"fmi3DoStep at t = {(k - 1) * dt:.2f} s returned {status}", fmu.problems())
+            if status == FMI_WARNING:
+                # A vehicle may have stopped in this step: note which.
+                if fmu.get_boolean(instance, status_vr, 1, ctypes.addressof(stopped), n) > FMI_WARNING:
+                    raise EnsembleFailure(FAILED, "fmi3GetBoolean(diverged)", fmu.problems())
+                for i in range(n):
+                    if stopped[i] and diverged_at[i] is None:
+                        diverged_at[i] = k * dt
+            if (status := get(instance, vrs, len(vrs), base + k * row_bytes, count)) > FMI_WARNING:
+                raise EnsembleFailure(FAILED, f"fmi3GetFloat64 returned {status}", fmu.problems())
+        # A vehicle that stopped without a warning (should not happen) is caught here.
+        if fmu.get_boolean(instance, status_vr, 1, ctypes.addressof(stopped), n) > FMI_WARNING:
+            raise EnsembleFailure(FAILED, "fmi3GetBoolean(diverged)", fmu.problems())
+        for i in range(n):
+            if stopped[i] and diverged_at[i] is None:
+                diverged_at[i] = timing.stop_s
+        return records, diverged_at
+
+    def close(self) -> None:
+        if self._fmu is not None:
+            self._fmu.free()
+            self._fmu = None
+
+
+class EnsembleFailure(Exception):
+    """The instance as a whole refused or failed: every sample of the chunk shares the fate."""
+
+    def __init__(self, status: str, call: str, problems: Sequence[str], cause: Exception | None = None) -> None:
+        said = "; ".join(problems) or (str(cause) if cause is not None else "")
+        super().__init__(f"{call} failed for the whole ensemble chunk" + (f": {said}" if said else ""))
+        self.status = status
+
+
+# A chunk's records (the FMU's values and the per-sample histories, 8 bytes
+# each) are held in memory until it lands; this bounds a default chunk.
+CHUNK_MEMORY_BYTES = 512 * 2**20
+MAX_CHUNK = 1000
+
+
+def default_chunk(settings: RunSettings) -> int:
+    """The most vehicles per instance whose records fit in `CHUNK_MEMORY_BYTES`."""
+    per_vehicle = settings.timing.outputs * 2 * len(settings.signals) * 8
+    return max(1, min(MAX_CHUNK, CHUNK_MEMORY_BYTES // per_vehicle))
