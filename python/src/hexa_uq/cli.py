@@ -1,4 +1,4 @@
-"""The `hexa-uq` command: nominal | mc | sensitivity | report."""
+"""The `hexa-uq` command: nominal | mc | sensitivity | convergence | report."""
 
 from __future__ import annotations
 
@@ -53,7 +53,7 @@ def cores() -> int:
     return len(os.sched_getaffinity(0))
 
 
-def add_cluster_options(parser: argparse.ArgumentParser) -> None:
+def add_cluster_options(parser: argparse.ArgumentParser, resumable: bool = True) -> None:
     parser.add_argument(
         "--workers",
         type=int,
@@ -61,7 +61,8 @@ def add_cluster_options(parser: argparse.ArgumentParser) -> None:
         help=f"LocalCluster worker processes (default all cores: {cores()})",
     )
     parser.add_argument("--scheduler", default=None, help="address of an existing Dask scheduler, e.g. tcp://host:8786")
-    parser.add_argument("--restart", action="store_true", help="discard samples already in --out and fly all again")
+    if resumable:
+        parser.add_argument("--restart", action="store_true", help="discard samples already in --out and fly all again")
     parser.add_argument(
         "--chunk",
         type=int,
@@ -100,6 +101,20 @@ def parser() -> argparse.ArgumentParser:
     sensitivity.add_argument("--seed", type=int, default=1)
     sensitivity.add_argument("--T-range", nargs=2, type=float, default=T_RANGE_K, metavar=("LOW", "HIGH"), help="K")
     sensitivity.add_argument("--p-range", nargs=2, type=float, default=P_RANGE_PA, metavar=("LOW", "HIGH"), help="Pa")
+
+    convergence = commands.add_parser(
+        "convergence",
+        help="95 % band widths against the number of samples (up to 10^4) and Sobol' indices from a "
+        "Saltelli design of 4 N runs; default --mode ensemble",
+    )
+    add_flight_options(convergence)
+    add_cluster_options(convergence, resumable=False)
+    convergence.set_defaults(mode="ensemble")
+    convergence.add_argument("--n", type=int, default=10_000, help="Monte Carlo samples (default 10000)")
+    convergence.add_argument("--base", type=int, default=2048, help="Saltelli base N, a power of 2 (default 2048)")
+    convergence.add_argument("--seed", type=int, default=1)
+    convergence.add_argument("--T-range", nargs=2, type=float, default=T_RANGE_K, metavar=("LOW", "HIGH"), help="K")
+    convergence.add_argument("--p-range", nargs=2, type=float, default=P_RANGE_PA, metavar=("LOW", "HIGH"), help="Pa")
 
     report = commands.add_parser("report", help="figures and report.md of a finished study")
     report.add_argument("directory", type=Path)
@@ -155,6 +170,28 @@ def run_mc(args: argparse.Namespace) -> None:
         print(f"report: {write_report(args.out)}")
 
 
+def run_convergence_command(args: argparse.Namespace) -> None:
+    from .convergence import run_convergence
+
+    summary = run_convergence(
+        args.out,
+        settings_from(args, signals.STUDY),
+        client_factory(args),
+        fmu_dir=args.fmu_dir or default_fmu_dir(),
+        box=Box(tuple(args.T_range), tuple(args.p_range)),
+        n=args.n,
+        base=args.base,
+        seed=args.seed,
+        chunk=args.chunk,
+    )
+    widths = summary["final"]["band_width"]
+    print(
+        f"95 % band widths at n_s = {summary['monte_carlo']['succeeded']}: final altitude error "
+        f"{widths['hold_offset_m']:.3f} m, peak horizontal error {widths['peak_horizontal_error_m'] * 100:.2f} cm"
+    )
+    print(f"figure: {args.out / 'figures' / 'convergence.png'}")
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     args = parser().parse_args(argv)
     try:
@@ -176,7 +213,10 @@ def main(argv: Sequence[str] | None = None) -> int:
                 seed=args.seed,
                 fmu_dir=args.fmu_dir or default_fmu_dir(),
                 restart=args.restart,
+                chunk=args.chunk,
             )
+        elif args.command == "convergence":
+            run_convergence_command(args)
         elif args.command == "report":
             from .report import write_report
 

@@ -17,7 +17,7 @@ import numpy as np
 from matplotlib.axes import Axes
 from matplotlib.colors import TwoSlopeNorm
 from matplotlib.figure import Figure
-from matplotlib.ticker import MaxNLocator
+from matplotlib.ticker import MaxNLocator, NullFormatter
 from numpy.typing import NDArray
 
 from . import signals
@@ -301,4 +301,47 @@ def sensitivity_bars(path: Path, table: Sequence[dict[str, Any]]) -> Path:
         ax.grid(True, axis="y", alpha=0.3)
         ax.legend(fontsize=8, loc="upper left")
     fig.suptitle("Sobol' indices (SALib, Saltelli design; bars: 95 % confidence intervals)")
+    return _save(fig, path)
+
+
+def convergence_figure(
+    path: Path, bands: Sequence[dict[str, Any]], sobol: Sequence[dict[str, Any]], outputs: dict[str, str]
+) -> Path:
+    """Band widths against n_s (bootstrap intervals) and Sobol' indices against runs."""
+    fig, axes = plt.subplots(1, 3, figsize=(16, 4.6), layout="constrained")
+    for ax, (output, label) in zip(axes[:2], outputs.items(), strict=True):
+        rows = [b for b in bands if b["output"] == output]
+        unit, factor = WIDTH_UNITS["m"] if output == "peak_horizontal_error_m" else ("m", 1.0)
+        n_s = np.array([r["n_s"] for r in rows], dtype=float)
+        width = np.array([r["width"] for r in rows]) * factor
+        low, high = (np.array([r[k] for r in rows]) * factor for k in ("low", "high"))
+        ax.fill_between(n_s, low, high, color=BAND_COLOUR, alpha=0.25, label="bootstrap 95 % interval")
+        ax.plot(n_s, width, "o-", color=MEAN_COLOUR, label="band width, first n_s samples")
+        ax.axhline(width[-1], color="grey", lw=0.8, ls="--", label=f"at n_s = {int(n_s[-1])}")
+        ax.set_xscale("log")
+        ax.xaxis.set_minor_formatter(NullFormatter())
+        ax.set_xlabel("samples n_s")
+        ax.set_ylabel(f"95 % band width ({unit})")
+        ax.set_title(label.split(" (")[0])
+        ax.grid(True, which="both", alpha=0.3)
+        ax.legend(fontsize=8)
+    ax = axes[2]
+    styles = {"hold_offset_m": "-", "peak_horizontal_error_m": ":"}
+    colours = {"T_amb": "tab:red", "p_amb": "tab:blue"}
+    for output, style in styles.items():
+        for parameter, colour in colours.items():
+            rows = [r for r in sobol if r["output"] == output and r["parameter"] == parameter]
+            runs = np.array([r["runs"] for r in rows], dtype=float)
+            s1, conf = np.array([r["S1"] for r in rows]), np.array([r["S1_conf"] for r in rows])
+            name = outputs[output].split(" (")[0]
+            ax.plot(runs, s1, style, marker="o", ms=3, color=colour, label=f"S1 of {name}, {parameter}")
+            ax.fill_between(runs, s1 - conf, s1 + conf, color=colour, alpha=0.12)
+    ax.set_xscale("log", base=2)
+    ax.set_xlabel("runs of the Saltelli design, 4 N")
+    ax.set_ylabel("first-order Sobol' index (1)")
+    ax.set_title("Sobol' indices (shaded: 95 % intervals)")
+    ax.set_ylim(-0.1, 1.1)
+    ax.grid(True, which="both", alpha=0.3)
+    ax.legend(fontsize=7)
+    fig.suptitle("Convergence of the Monte Carlo study")
     return _save(fig, path)
