@@ -1,0 +1,129 @@
+"""The ensemble mode's plumbing and the convergence study's arithmetic, without
+an FMU: chunking, where FMI 3.0 puts each vehicle's elements (row-major),
+how a diverged vehicle is recorded, the refusal of a measured-ambient
+controller, band widths against a known distribution."""
+
+from __future__ import annotations
+
+from pathlib import Path
+from types import SimpleNamespace
+from typing import Any
+
+import numpy as np
+import pytest
+from SALib.sample import sobol as sobol_design
+
+from hexa_uq.cli import main
+from hexa_uq.cluster import chunks
+from hexa_uq.convergence import band_widths, prefix_bases, sample_counts
+from hexa_uq.ensemble import ChunkOutcome, OutputLayout, default_chunk, element_of, flights_of
+from hexa_uq.flight import DIVERGED, OK, Ambient, RunSettings, Sample
+from hexa_uq.sampling import Box
+from hexa_uq.sensitivity import problem
+from hexa_uq.signals import STUDY
+from hexa_uq.study import chunk_size
+
+
+def samples(n: int) -> list[Sample]:
+    return [Sample(i, Ambient(280.0 + i, 90000.0 + i)) for i in range(n)]
+
+
+def test_chunks_cover_the_samples_in_order_and_the_last_is_shorter() -> None:
+    parts = chunks(samples(8), 3)
+    assert [len(p) for p in parts] == [3, 3, 2]
+    assert [s.index for p in parts for s in p] == list(range(8))
+    with pytest.raises(ValueError, match="at least 1"):
+        chunks(samples(2), 0)
+
+
+def test_only_the_ensemble_is_chunked_and_its_chunks_fit_the_memory_bound() -> None:
+    closed_loop, ensemble = RunSettings("closed-loop", STUDY), RunSettings("ensemble", STUDY)
+    assert chunk_size(closed_loop, 100, 2) == 1
+    assert chunk_size(ensemble, 100, 2) == 50  # spread over the workers
+    assert chunk_size(ensemble, 100, 1, requested=7) == 7
+    biggest = chunk_size(ensemble, 10**6, 1)
+    assert biggest == default_chunk(ensemble)
+    # 15001 instants x 14 signals x 8 bytes, twice (the FMU's values and the records), within 512 MiB.
+    assert biggest * 15001 * 14 * 8 * 2 <= 512 * 2**20 < (biggest + 1) * 15001 * 14 * 8 * 2
+    with pytest.raises(ValueError, match="--chunk"):
+        chunk_size(ensemble, 10, 1, requested=0)
+
+
+def fake_archive() -> Any:
+    """A description with N (vr 1), r[N,3] (vr 10), phi[N] (vr 11), an input u[N] (vr 12)."""
+    size = SimpleNamespace(valueReference=1, start=None)
+    variables = [
+        SimpleNamespace(name="N", causality="structuralParameter", dimensions=[]),
+        SimpleNamespace(name="r", causality="output", dimensions=[size, SimpleNamespace(valueReference=None, start=3)]),
+        SimpleNamespace(name="phi", causality="output", dimensions=[size]),
+        SimpleNamespace(name="u", causality="input", dimensions=[size]),
+    ]
+    return SimpleNamespace(
+        model="Fake",
+        description=SimpleNamespace(modelVariables=variables),
+        value_references={"N": 1, "r": 10, "phi": 11, "u": 12},
+    )
+
+
+def test_each_vehicles_elements_are_found_row_major() -> None:
+    assert element_of("r[2]") == ("r", 1) and element_of("phi") == ("phi", 0)
+    layout = OutputLayout.of(fake_archive(), ("phi", "r_ref[1]", "r[3]", "r[1]"), ("r_ref[1]",))
+    assert layout.arrays == ("phi", "r") and layout.widths == (1, 3)
+    assert layout.from_reference == (1,)
+    assert layout.values(4) == 4 * (1 + 3)
+    # phi[0..3] come first (4 values), then r row-major: r[i, j] at 4 + 3 i + j.
+    assert layout.gather(4).tolist() == [[0, 6, 4], [1, 9, 7], [2, 12, 10], [3, 15, 13]]
+    with pytest.raises(ValueError, match="no output 'u'"):
+        OutputLayout.of(fake_archive(), ("u",), ())
+
+
+def test_a_diverged_vehicle_is_a_failed_sample_and_the_others_keep_their_records() -> None:
+    histories = np.arange(3 * 5 * 2, dtype=float).reshape(3, 5, 2)
+    outcome = ChunkOutcome(histories, [None, 12.34, None], ["vehicle 1 diverged at t = 12.34 s: state not finite"])
+    flights = flights_of(samples(3), outcome)
+    assert [f.status for f in flights] == [OK, DIVERGED, OK]
+    assert flights[1].history is None
+    assert "vehicle 1 of 3" in flights[1].message and "12.34 s" in flights[1].message
+    assert "state not finite" in flights[1].message
+    assert flights[0].history is not None and flights[2].history is not None
+    assert np.array_equal(flights[0].history, histories[0]) and np.array_equal(flights[2].history, histories[2])
+    assert flights[2].message == ""
+
+
+def test_the_ensemble_refuses_a_controller_told_each_ambient(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    out = tmp_path / "refused"
+    args = ["mc", "--mode", "ensemble", "--controller-ambient", "measured", "--n", "2", "--out", str(out)]
+    assert main(args) == 2
+    message = capsys.readouterr().err
+    assert "cannot fly --controller-ambient measured" in message and "share" in message
+    assert "--mode closed-loop" in message
+    assert not out.exists()
+
+
+def test_sample_counts_climb_in_half_decades_to_n() -> None:
+    assert sample_counts(10_000) == [10, 30, 100, 300, 1000, 3000, 10_000]
+    assert sample_counts(12) == [10, 12]
+    assert sample_counts(5) == [5]
+
+
+def test_band_widths_of_a_uniform_sample_approach_095_and_their_interval_shrinks() -> None:
+    values = np.random.default_rng(7).random(10_000)
+    rows = band_widths(values, [30, 300, 10_000], seed=1)
+    final = rows[-1]
+    # U(0, 1): the 2.5th and 97.5th percentiles are 0.025 and 0.975.
+    assert abs(final["width"] - 0.95) < 0.01
+    assert final["low"] < 0.95 < final["high"]
+    spans = [r["high"] - r["low"] for r in rows]
+    assert spans[0] > spans[1] > spans[2]
+    # A quantile's error falls as n^-1/2: 300 -> 10^4 samples shrinks the interval about 5.8 times.
+    assert 3.0 < spans[1] / spans[2] < 12.0
+
+
+def test_the_prefixes_of_a_saltelli_design_are_the_smaller_designs() -> None:
+    assert prefix_bases(128) == [16, 32, 64, 128]
+    box = Box()
+    big = sobol_design.sample(problem(box), 128, calc_second_order=False, scramble=True, seed=3)
+    small = sobol_design.sample(problem(box), 32, calc_second_order=False, scramble=True, seed=3)
+    assert np.array_equal(big[: 4 * 32], small)
