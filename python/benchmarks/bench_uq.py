@@ -1,8 +1,9 @@
 """Benchmarks of the uncertainty study (`make bench-uq`; not a test).
 
-1. The default 100-sample study, closed loop and co-simulation at 1 ms,
-   through the `hexa-uq` command (wall time, FMUs already built), with the
-   phases from the study's timings.json.
+1. The default 100-sample study, closed loop, co-simulation at 1 ms and the
+   ensemble FMU, through the `hexa-uq` command (wall time, FMUs already
+   built), with the phases from the study's timings.json; `--ensemble-10k`
+   adds a 10^4-sample ensemble study.
 2. Per communication step, in one process: the FMU's own work, the raw
    ctypes loop the study uses, and the same loop through FMPy's wrappers.
 3. A cProfile of the client side of a small study.
@@ -52,17 +53,19 @@ def best_of(repeats: int, run: Callable[[], object]) -> float:
     return min(times)
 
 
-def study_wall_time(mode_args: list[str], scratch: Path, name: str) -> dict[str, Any]:
+def study_wall_time(mode_args: list[str], scratch: Path, name: str, n: int = 100) -> dict[str, Any]:
     out = scratch / name
+    args = ["mc", "--out", str(out), "--no-report", *mode_args] + (["--n", str(n)] if n != 100 else [])
     start = time.perf_counter()
-    subprocess.run([str(HEXA_UQ), "mc", "--out", str(out), "--no-report", *mode_args], check=True, capture_output=True)
+    subprocess.run([str(HEXA_UQ), *args], check=True, capture_output=True)
     wall = time.perf_counter() - start
     timings = json.loads((out / "timings.json").read_text())
     return {
-        "command": f"hexa-uq mc --out DIR --no-report {' '.join(mode_args)}".strip(),
+        "command": "hexa-uq " + " ".join(args).replace(str(out), "DIR"),
         "wall_s": wall,
-        "samples_per_s_while_flying": 100 / timings["flying_s"],
+        "samples_per_s_while_flying": n / timings["flying_s"],
         "phases_s": timings,
+        "load_average_after": os.getloadavg(),
     }
 
 
@@ -171,11 +174,26 @@ def profile_client(scratch: Path) -> str:
     return text.getvalue()
 
 
+def ensemble_studies(scratch: Path, ten_thousand: bool) -> dict[str, Any]:
+    """`--mode ensemble` studies of 100 (and 10^4) samples, in one process."""
+    results: dict[str, Any] = {"load_average_before": os.getloadavg()}
+    results["study_ensemble"] = study_wall_time(["--mode", "ensemble"], scratch, "ensemble")
+    if ten_thousand:
+        results["study_ensemble_10k"] = study_wall_time(["--mode", "ensemble"], scratch, "ensemble-10k", n=10_000)
+    return results
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--json", type=Path, help="also write the figures to this file")
     parser.add_argument("--skip-studies", action="store_true", help="only the per-step figures and the profile")
+    parser.add_argument("--ensemble-only", action="store_true", help="only the ensemble studies")
+    parser.add_argument("--ensemble-10k", action="store_true", help="also a 10^4-sample ensemble study")
     args = parser.parse_args()
+    if args.ensemble_only:
+        with tempfile.TemporaryDirectory(prefix="hexa-uq-bench-") as scratch_dir:
+            print(json.dumps(ensemble_studies(Path(scratch_dir), args.ensemble_10k), indent=2))
+        return
     fmus = {m: FmuArchive(fmu_path(m)) for m in (CLOSED_LOOP, PLANT, CONTROLLER)}
     results: dict[str, Any] = {"load_average_before": os.getloadavg(), "cores": len(os.sched_getaffinity(0))}
     with tempfile.TemporaryDirectory(prefix="hexa-uq-bench-") as scratch_dir:
@@ -183,6 +201,7 @@ def main() -> None:
         if not args.skip_studies:
             results["study_closed_loop"] = study_wall_time([], scratch, "closed-loop")
             results["study_cosim_1ms"] = study_wall_time(["--mode", "cosim", "--step", "0.001"], scratch, "cosim")
+            results |= ensemble_studies(scratch, args.ensemble_10k)
         results["closed_loop_per_communication_step"] = per_step_closed_loop(fmus)
         results["cosim_1ms_per_communication_step"] = per_step_cosim(fmus)
         results["bare_ctypes_call_us"] = ctypes_call_cost()

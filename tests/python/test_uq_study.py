@@ -1,4 +1,4 @@
-"""Small studies through the package and the `hexa-uq` command: both modes
+"""Small studies through the package and the `hexa-uq` command: the three modes
 agree, the physics of the outputs, faults, resume after SIGKILL, a real Dask
 cluster, worker reuse, the report."""
 
@@ -35,10 +35,12 @@ BIN = Path(sys.executable).parent
 N = 8
 
 
-def plan(n: int, mode: str = "closed-loop", controller: str = "nominal", seed: int = 1) -> StudyPlan:
+def plan(
+    n: int, mode: str = "closed-loop", controller: str = "nominal", seed: int = 1, chunk: int | None = None
+) -> StudyPlan:
     settings = RunSettings(mode, STUDY, step_s=0.001 if mode == "cosim" else 0.01, controller_ambient=controller)
     source = {"sampler": "mc", "n": n, "seed": seed}
-    return StudyPlan(settings, Design(tuple(draw("mc", n, seed, Box())), source), default_fmu_dir())
+    return StudyPlan(settings, Design(tuple(draw("mc", n, seed, Box())), source), default_fmu_dir(), chunk)
 
 
 def fly(client: Any, out: Path, the_plan: StudyPlan) -> StudyRun:
@@ -73,6 +75,14 @@ def cosim(dask_client: Any, tmp_path_factory: pytest.TempPathFactory) -> StudyRu
 
 
 @pytest.fixture(scope="module")
+def ensemble(tmp_path_factory: pytest.TempPathFactory) -> StudyRun:
+    """The same 8 samples as `closed_loop` through HexaAirshipEnsemble.fmu, in
+    this process, in chunks of 3 (3 + 3 + 2 vehicles: instances reused, a
+    partly filled lane group)."""
+    return fly(None, tmp_path_factory.mktemp("ensemble"), plan(N, mode="ensemble", chunk=3))
+
+
+@pytest.fixture(scope="module")
 def measured(dask_client: Any, tmp_path_factory: pytest.TempPathFactory) -> StudyRun:
     return fly(dask_client, tmp_path_factory.mktemp("measured"), plan(N, controller="measured"))
 
@@ -89,6 +99,39 @@ def test_closed_loop_and_1ms_cosim_give_the_same_statistics(closed_loop: StudyRu
     assert np.all(np.max(np.abs(a - b), axis=0) < 1e-9 * scale)
     # Not trivially equal: the samples differ from each other.
     assert band_width(closed_loop.directory, "r[3]") > 0.1
+
+
+def test_the_ensemble_gives_the_closed_loop_statistics_bit_for_bit(closed_loop: StudyRun, ensemble: StudyRun) -> None:
+    header, a = statistics(closed_loop.directory)
+    header_b, b = statistics(ensemble.directory)
+    assert header == header_b and a.shape == b.shape == (15001, 1 + 3 * len(STATISTICS))
+    worst = float(np.max(np.abs(a - b) / np.maximum(1.0, np.abs(a))))
+    print(f"ensemble vs closed loop, {N} samples in chunks of 3: statistics differ by {worst:.1e} (relative)")
+    assert worst <= 1e-12
+    assert np.array_equal(a, b)  # the FMU gives each vehicle HexaAirship's bits
+    assert (ensemble.directory / "samples.csv").read_text() == (closed_loop.directory / "samples.csv").read_text()
+    assert band_width(ensemble.directory, "r[3]") > 0.1  # the samples differ from each other
+    assert ensemble.results.summary["mode"] == "ensemble"
+
+
+def test_an_ambient_out_of_the_ensembles_range_fails_alone(tmp_path: Path) -> None:
+    rows = [("293.15", "101325"), ("-5", "90000"), ("303.15", "85000.5"), ("293.15", "nan")]
+    design = tmp_path / "doe.csv"
+    design.write_text("T_amb,p_amb\n" + "".join(f"{t},{p}\n" for t, p in rows))
+    out = tmp_path / "faults"
+    done = hexa_uq("mc", "--mode", "ensemble", "--samples", str(design), "--out", str(out), "--no-report")
+    assert done.returncode == 0, done.stderr
+    table = samples_table(out)
+    assert [r["status"] for r in table] == ["ok", "rejected", "ok", "rejected"]
+    assert "T_amb = -5.0" in table[1]["message"] and "declared range" in table[1]["message"], table[1]["message"]
+    assert "p_amb = nan" in table[3]["message"], table[3]["message"]
+    summary = json.loads((out / "summary.json").read_text())
+    assert (summary["samples"], summary["succeeded"], summary["excluded"]) == (4, 2, 2)
+    # The two that flew hold the altitude the static formula gives for their own ambient.
+    description = read_model_description(str(fmu_path(CLOSED_LOOP)))
+    for row in (table[0], table[2]):
+        expected = independent_offset(float(row["T_amb"]), float(row["p_amb"]), description)
+        assert abs(float(row["hold_offset_m"]) - expected) < 1e-3
 
 
 def test_altitude_spread_is_much_larger_than_horizontal(closed_loop: StudyRun) -> None:
