@@ -145,7 +145,7 @@ def flights_of(samples: Sequence[Sample], outcome: ChunkOutcome) -> list[Flight]
         if stopped is None:
             flights.append(Flight(sample, OK, history=np.ascontiguousarray(outcome.histories[vehicle])))
             continue
-        said = [m for m in outcome.messages if re.search(rf"\b{vehicle}\b", m)]
+        said = [m for m in outcome.messages if re.search(rf"\bvehicle {vehicle}\b", m, re.IGNORECASE)]
         detail = f": {'; '.join(said)}" if said else ""
         where = f"vehicle {vehicle} of {len(samples)} in its ensemble chunk"
         flights.append(Flight(sample, DIVERGED, f"{where} diverged by t = {stopped:.2f} s{detail}"))
@@ -233,9 +233,11 @@ class EnsembleRunner:
             raise EnsembleFailure(FAILED, "fmi3Terminate", fmu.problems(), e) from e
         layout = self._layout
         histories = np.empty((n, self.settings.timing.outputs, len(self.settings.signals)))
-        gathered = records[:, layout.gather(n)]  # [instant, vehicle, FMU signal]
-        histories[:, :, [c for c, _, _ in layout.from_fmu]] = gathered.transpose(1, 0, 2)
-        histories[:, :, list(layout.from_reference)] = reference[np.newaxis, :, :]
+        fmu_columns, reference_columns = [c for c, _, _ in layout.from_fmu], list(layout.from_reference)
+        for vehicle, where in enumerate(layout.gather(n)):
+            # One vehicle at a time: no third copy of the chunk's records.
+            histories[vehicle][:, fmu_columns] = records[:, where]
+            histories[vehicle][:, reference_columns] = reference
         return ChunkOutcome(histories, diverged_at, fmu.warnings())
 
     def _record(self, fmu: Fmu3, n: int) -> tuple[NDArray[np.float64], list[float | None]]:
