@@ -1,13 +1,15 @@
 """The ensemble mode's plumbing and the convergence study's arithmetic, without
 an FMU: chunking, where FMI 3.0 puts each vehicle's elements (row-major),
 how a diverged vehicle is recorded, the refusal of a measured-ambient
-controller, band widths against a known distribution."""
+controller, the recording loop on a stand-in instance, band widths against
+a known distribution."""
 
 from __future__ import annotations
 
+import ctypes
 from pathlib import Path
 from types import SimpleNamespace
-from typing import Any
+from typing import Any, ClassVar
 
 import numpy as np
 import pytest
@@ -16,8 +18,16 @@ from SALib.sample import sobol as sobol_design
 from hexa_uq.cli import main
 from hexa_uq.cluster import chunks
 from hexa_uq.convergence import band_widths, prefix_bases, sample_counts
-from hexa_uq.ensemble import ChunkOutcome, OutputLayout, default_chunk, element_of, flights_of
-from hexa_uq.flight import DIVERGED, OK, Ambient, RunSettings, Sample
+from hexa_uq.ensemble import (
+    ChunkOutcome,
+    EnsembleFailure,
+    OutputLayout,
+    default_chunk,
+    element_of,
+    flights_of,
+    record,
+)
+from hexa_uq.flight import DIVERGED, FAILED, OK, Ambient, RunSettings, Sample, Timing
 from hexa_uq.sampling import Box
 from hexa_uq.sensitivity import problem
 from hexa_uq.signals import STUDY
@@ -127,3 +137,54 @@ def test_the_prefixes_of_a_saltelli_design_are_the_smaller_designs() -> None:
     big = sobol_design.sample(problem(box), 128, calc_second_order=False, scramble=True, seed=3)
     small = sobol_design.sample(problem(box), 32, calc_second_order=False, scramble=True, seed=3)
     assert np.array_equal(big[: 4 * 32], small)
+
+
+class SteppedFake:
+    """Stands in for an initialized FMI 3.0 instance of `n` vehicles: every
+    value read is the number of steps taken; vehicle `stops` is flagged
+    diverged, with a Warning, in step `at_step`; a step may return `status`."""
+
+    vr: ClassVar[dict[str, int]] = {"phi": 11, "r": 10, "diverged": 9}
+    instance = 0
+
+    def __init__(self, n: int, stops: int, at_step: int, status: int = 1) -> None:
+        self.n, self.stops, self.at_step, self.status = n, stops, at_step, status
+        self.steps, self.flags = 0, (ctypes.c_bool * n)()
+
+    def step(self, time_s: float, step_s: float) -> int:
+        self.steps += 1
+        if self.steps == self.at_step:
+            self.flags[self.stops] = True
+            return self.status
+        return 0
+
+    def get_float64(self, instance: int, vrs: Any, nvr: int, address: int, count: int) -> int:
+        values = np.full(count, float(self.steps))
+        ctypes.memmove(address, values.ctypes.data, values.nbytes)
+        return 0
+
+    def get_boolean(self, instance: int, vrs: Any, nvr: int, address: int, count: int) -> int:
+        ctypes.memmove(address, ctypes.addressof(self.flags), count)
+        return 0
+
+    def problems(self) -> list[str]:
+        return [f"vehicle {self.stops}: state not finite"]
+
+
+def test_the_step_that_stops_a_vehicle_is_noted_and_the_recording_goes_on() -> None:
+    layout = OutputLayout.of(fake_archive(), ("phi", "r[1]"), ())
+    fake = SteppedFake(n=3, stops=2, at_step=4)
+    records, diverged_at = record(fake, layout, Timing(stop_s=0.1), 3)  # type: ignore[arg-type]
+    assert records.shape == (11, 3 * 4)
+    assert np.array_equal(records[:, 0], np.arange(11.0))  # read after every step, stored at its instant
+    assert diverged_at[:2] == [None, None]
+    assert diverged_at[2] == pytest.approx(0.04)  # the end of the 4th step
+
+
+def test_a_step_that_discards_or_fails_fails_the_whole_chunk() -> None:
+    layout = OutputLayout.of(fake_archive(), ("phi",), ())
+    for status, kind in ((2, DIVERGED), (3, FAILED)):
+        with pytest.raises(EnsembleFailure) as failure:
+            record(SteppedFake(3, 0, at_step=2, status=status), layout, Timing(stop_s=0.1), 3)  # type: ignore[arg-type]
+        assert failure.value.status == kind
+        assert "t = 0.01 s" in str(failure.value) and "vehicle 0: state not finite" in str(failure.value)

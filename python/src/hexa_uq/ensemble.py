@@ -35,6 +35,7 @@ from .flight import (
     Flight,
     RunSettings,
     Sample,
+    Timing,
 )
 from .fmu import CLOSED_LOOP, ENSEMBLE, FMI_DISCARD, FMI_WARNING, FmuArchive
 from .fmu3 import Fmu3, value_references
@@ -226,7 +227,7 @@ class EnsembleRunner:
             fmu.slave.exitInitializationMode()
         except Exception as e:
             raise EnsembleFailure(REJECTED, "setting up the ensemble", fmu.problems(), e) from e
-        records, diverged_at = self._record(fmu, n)
+        records, diverged_at = record(fmu, self._layout, self.settings.timing, n)
         try:
             fmu.slave.terminate()
         except Exception as e:
@@ -240,45 +241,47 @@ class EnsembleRunner:
             histories[vehicle][:, reference_columns] = reference
         return ChunkOutcome(histories, diverged_at, fmu.warnings())
 
-    def _record(self, fmu: Fmu3, n: int) -> tuple[NDArray[np.float64], list[float | None]]:
-        """Step through the mission, reading the outputs after every step."""
-        timing, layout = self.settings.timing, self._layout
-        count = layout.values(n)
-        records = np.empty((timing.outputs, count), dtype=np.float64)
-        base, row_bytes = records.ctypes.data, records.strides[0]
-        vrs = value_references([fmu.vr[a] for a in layout.arrays])
-        status_vr = value_references([fmu.vr[STATUS]])
-        stopped = (ctypes.c_bool * n)()
-        diverged_at: list[float | None] = [None] * n
-        get, step, instance, dt = fmu.get_float64, fmu.step, fmu.instance, timing.output_interval_s
-        if (status := get(instance, vrs, len(vrs), base, count)) > FMI_WARNING:
-            raise EnsembleFailure(FAILED, f"fmi3GetFloat64 returned {status}", fmu.problems())
-        for k in range(1, timing.outputs):
-            status = step((k - 1) * dt, dt)
-            if status > FMI_WARNING:
-                kind = DIVERGED if status == FMI_DISCARD else FAILED
-                raise EnsembleFailure(kind, f"fmi3DoStep at t = {(k - 1) * dt:.2f} s returned {status}", fmu.problems())
-            if status == FMI_WARNING:
-                # A vehicle may have stopped in this step: note which.
-                if fmu.get_boolean(instance, status_vr, 1, ctypes.addressof(stopped), n) > FMI_WARNING:
-                    raise EnsembleFailure(FAILED, "fmi3GetBoolean(diverged)", fmu.problems())
-                for i in range(n):
-                    if stopped[i] and diverged_at[i] is None:
-                        diverged_at[i] = k * dt
-            if (status := get(instance, vrs, len(vrs), base + k * row_bytes, count)) > FMI_WARNING:
-                raise EnsembleFailure(FAILED, f"fmi3GetFloat64 returned {status}", fmu.problems())
-        # A vehicle that stopped without a warning (should not happen) is caught here.
-        if fmu.get_boolean(instance, status_vr, 1, ctypes.addressof(stopped), n) > FMI_WARNING:
-            raise EnsembleFailure(FAILED, "fmi3GetBoolean(diverged)", fmu.problems())
-        for i in range(n):
-            if stopped[i] and diverged_at[i] is None:
-                diverged_at[i] = timing.stop_s
-        return records, diverged_at
-
     def close(self) -> None:
         if self._fmu is not None:
             self._fmu.free()
             self._fmu = None
+
+
+def record(fmu: Fmu3, layout: OutputLayout, timing: Timing, n: int) -> tuple[NDArray[np.float64], list[float | None]]:
+    """Step an initialized instance of `n` vehicles through the mission,
+    reading the output arrays after every step (`records[k]`: the values at
+    instant k). A step that returns Warning may have stopped vehicles: the
+    `diverged` flags are read then, and each newly stopped vehicle noted with
+    the time at the end of that step."""
+    count = layout.values(n)
+    records = np.empty((timing.outputs, count), dtype=np.float64)
+    base, row_bytes = records.ctypes.data, records.strides[0]
+    vrs = value_references([fmu.vr[a] for a in layout.arrays])
+    status_vr = value_references([fmu.vr[STATUS]])
+    stopped = (ctypes.c_bool * n)()
+    diverged_at: list[float | None] = [None] * n
+
+    def note_stopped(at_s: float) -> None:
+        if fmu.get_boolean(fmu.instance, status_vr, 1, ctypes.addressof(stopped), n) > FMI_WARNING:
+            raise EnsembleFailure(FAILED, "fmi3GetBoolean(diverged)", fmu.problems())
+        for i in range(n):
+            if stopped[i] and diverged_at[i] is None:
+                diverged_at[i] = at_s
+
+    get, step, instance, dt = fmu.get_float64, fmu.step, fmu.instance, timing.output_interval_s
+    if (status := get(instance, vrs, len(vrs), base, count)) > FMI_WARNING:
+        raise EnsembleFailure(FAILED, f"fmi3GetFloat64 returned {status}", fmu.problems())
+    for k in range(1, timing.outputs):
+        status = step((k - 1) * dt, dt)
+        if status > FMI_WARNING:
+            kind = DIVERGED if status == FMI_DISCARD else FAILED
+            raise EnsembleFailure(kind, f"fmi3DoStep at t = {(k - 1) * dt:.2f} s returned {status}", fmu.problems())
+        if status == FMI_WARNING:
+            note_stopped(k * dt)
+        if (status := get(instance, vrs, len(vrs), base + k * row_bytes, count)) > FMI_WARNING:
+            raise EnsembleFailure(FAILED, f"fmi3GetFloat64 returned {status}", fmu.problems())
+    note_stopped(timing.stop_s)  # a vehicle that stopped without a warning (the FMU promises none)
+    return records, diverged_at
 
 
 class EnsembleFailure(Exception):
