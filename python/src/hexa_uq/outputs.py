@@ -44,6 +44,7 @@ class StudyResults:
     delta_p_m: NDArray[np.float64]
     delta_a_rad: NDArray[np.float64]
     summary: dict[str, Any]
+    histories: NDArray[np.float64] | None = None  # [ok sample, instant, signal], the ensemble written out
 
 
 def predicted_offset(model: HoldOffsetModel, settings: RunSettings, flight: Flight) -> float:
@@ -74,7 +75,7 @@ def assemble(
         "hold_offset_model": asdict(offsets),
         **extra,
     }
-    return StudyResults(time, list(flights), metrics, stats, delta_p, delta_a, summary)
+    return StudyResults(time, list(flights), metrics, stats, delta_p, delta_a, summary, histories)
 
 
 def command_extremes(histories: NDArray[np.float64]) -> dict[str, Any]:
@@ -182,7 +183,12 @@ def write_histories(path: Path, settings: RunSettings, results: StudyResults, un
     """The ensemble as an xarray Dataset in Zarr: one variable per signal (the
     FMU's name and unit), dims (sample, time); written beside, then moved in."""
     ok = [f for f in results.flights if f.ok and f.history is not None]
-    stacked = np.stack([f.history for f in ok if f.history is not None])
+    # `assemble` stacked them already (the same flights, in the same order).
+    stacked = (
+        results.histories
+        if results.histories is not None
+        else np.stack([f.history for f in ok if f.history is not None])
+    )
     data = {
         name: (("sample", "time"), stacked[:, :, j], {"units": units[name]}) for j, name in enumerate(settings.signals)
     }
