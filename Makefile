@@ -28,7 +28,9 @@ RUST_FMI := -p hexa_airship_rust_fmi_importer
 
 ## uq: the main job: the nominal mission, the paper's 100-sample Monte Carlo
 ## study (and the same with a controller told the true ambient), Sobol'
-## indices, figures and report, all in results/. Re-running resumes.
+## indices, the convergence study (ensemble FMU: 1000 samples, 1024 Saltelli
+## runs), figures and report, all in results/. Re-running resumes (but for
+## the convergence study, which flies again).
 uq:
 	@# The Rust build and the venv's downloads overlap: they share nothing.
 	$(MAKE) --no-print-directory -j2 fmus venv
@@ -36,7 +38,8 @@ uq:
 	$(HEXA_UQ) mc --out results/mc --no-report
 	$(HEXA_UQ) mc --out results/mc-measured --controller-ambient measured --no-report
 	$(HEXA_UQ) sensitivity --out results/sensitivity --base 32
-	$(HEXA_UQ) report results/mc --nominal results/nominal --compare results/mc-measured --sensitivity results/sensitivity
+	$(HEXA_UQ) convergence --out results/convergence --n 1000 --base 256
+	$(HEXA_UQ) report results/mc --nominal results/nominal --compare results/mc-measured --sensitivity results/sensitivity --convergence results/convergence
 	@echo "results in results/: the report is results/mc/report.md (figures in results/*/figures/)"
 
 ## test: every check and every test.

@@ -121,6 +121,7 @@ def parser() -> argparse.ArgumentParser:
     report.add_argument("--nominal", type=Path, default=None, help="a `hexa-uq nominal` directory (Figs. 6-9)")
     report.add_argument("--compare", type=Path, default=None, help="a study of the other controller ambient")
     report.add_argument("--sensitivity", type=Path, default=None, help="a `hexa-uq sensitivity` directory")
+    report.add_argument("--convergence", type=Path, default=None, help="a `hexa-uq convergence` directory")
     return top
 
 
@@ -221,7 +222,13 @@ def main(argv: Sequence[str] | None = None) -> int:
             from .report import write_report
 
             print(
-                write_report(args.directory, nominal=args.nominal, compare=args.compare, sensitivity=args.sensitivity)
+                write_report(
+                    args.directory,
+                    nominal=args.nominal,
+                    compare=args.compare,
+                    sensitivity=args.sensitivity,
+                    convergence=args.convergence,
+                )
             )
     except (ValueError, FileNotFoundError, PlanMismatch) as e:
         print(f"hexa-uq: error: {e}", file=sys.stderr)

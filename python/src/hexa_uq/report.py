@@ -69,7 +69,12 @@ def _relative(path: Path, start: Path) -> str:
 
 
 def write_report(
-    directory: Path, *, nominal: Path | None = None, compare: Path | None = None, sensitivity: Path | None = None
+    directory: Path,
+    *,
+    nominal: Path | None = None,
+    compare: Path | None = None,
+    sensitivity: Path | None = None,
+    convergence: Path | None = None,
 ) -> Path:
     study = load(directory)
     s = study.summary
@@ -103,14 +108,19 @@ def write_report(
         paths["comparison"] = figures.controller_ambient_comparison(
             figure_dir / "fig17_controller_ambient_comparison.png", pair
         )
-    text = render(study, paths, other, nominal, sensitivity)
+    text = render(study, paths, other, nominal, sensitivity, convergence)
     with atomic_write(directory / "report.md") as f:
         f.write(text)
     return directory / "report.md"
 
 
 def render(
-    study: Study, paths: dict[str, Path], other: Study | None, nominal: Path | None, sensitivity: Path | None
+    study: Study,
+    paths: dict[str, Path],
+    other: Study | None,
+    nominal: Path | None,
+    sensitivity: Path | None,
+    convergence: Path | None = None,
 ) -> str:
     s, d = study.summary, study.directory
     spread = s["spread_95"]
@@ -205,6 +215,8 @@ def render(
             ]
     if sensitivity is not None:
         lines += sensitivity_section(sensitivity, d)
+    if convergence is not None:
+        lines += convergence_section(convergence, d)
     lines += [
         "## Files",
         "",
@@ -258,4 +270,32 @@ def sensitivity_section(directory: Path, start: Path) -> list[str]:
             f"{float(r['ST']):.3f} | {float(r['ST_conf']):.3f} |"
         )
     lines += ["", f"![sensitivity]({_relative(directory / 'figures' / 'sobol_indices.png', start)})", ""]
+    return lines
+
+
+def convergence_section(directory: Path, start: Path) -> list[str]:
+    """`hexa-uq convergence`: the band widths against n_s and the final Sobol' indices."""
+    summary = json.loads((directory / "convergence.json").read_text())
+    with (directory / "band_convergence.csv").open(newline="") as f:
+        bands = list(csv.DictReader(f))
+    lines = [
+        "## Convergence (band widths against samples, Sobol' indices against runs)",
+        "",
+        f"{summary['monte_carlo']['n']} Monte Carlo samples and a Saltelli design of {summary['saltelli']['runs']} "
+        f"runs, `--mode {summary['mode']}` (flown in {summary['monte_carlo']['wall_time_s']:.0f} s and "
+        f"{summary['saltelli']['wall_time_s']:.0f} s).",
+        "",
+        "| n_s | final altitude error: 95 % band width (bootstrap 95 % interval) | peak horizontal error: the same |",
+        "|---|---|---|",
+    ]
+    by_output: dict[str, dict[str, dict[str, str]]] = {}
+    for row in bands:
+        by_output.setdefault(row["n_s"], {})[row["output"]] = row
+    for n_s, rows in by_output.items():
+        z, xy = rows["hold_offset_m"], rows["peak_horizontal_error_m"]
+        lines.append(
+            f"| {n_s} | {float(z['width']):.3f} m ({float(z['low']):.3f}-{float(z['high']):.3f}) | "
+            f"{float(xy['width']) * 100:.2f} cm ({float(xy['low']) * 100:.2f}-{float(xy['high']) * 100:.2f}) |"
+        )
+    lines += ["", f"![convergence]({_relative(directory / 'figures' / 'convergence.png', start)})", ""]
     return lines
