@@ -108,7 +108,7 @@ def write_report(
         paths["comparison"] = figures.controller_ambient_comparison(
             figure_dir / "fig17_controller_ambient_comparison.png", pair
         )
-    text = render(study, paths, other, nominal, sensitivity, convergence)
+    text = render(study, paths, other, nominal, sensitivity, convergence=convergence)
     with atomic_write(directory / "report.md") as f:
         f.write(text)
     return directory / "report.md"
@@ -120,6 +120,7 @@ def render(
     other: Study | None,
     nominal: Path | None,
     sensitivity: Path | None,
+    *,
     convergence: Path | None = None,
 ) -> str:
     s, d = study.summary, study.directory
