@@ -5,7 +5,7 @@
 use hexa_airship::fmi::core::{Causality, Kind, Model, Variability, units};
 use hexa_airship::fmi::fmi2::Fmi2Description;
 use hexa_airship::fmi::fmi3::{Fmi3Description, time_value_reference};
-use hexa_airship::fmi::{ClosedLoopFmu, ControllerFmu, PlantFmu, model_documents, ssp};
+use hexa_airship::fmi::{ClosedLoopFmu, ControllerFmu, PlantFmu, fmi3_only_model_documents, model_documents, ssp};
 use std::collections::HashSet;
 use std::path::Path;
 
@@ -24,7 +24,11 @@ fn assert_committed(relative: &str, generated: &str) {
 #[test]
 fn committed_model_descriptions_are_up_to_date() {
     for doc in model_documents().unwrap() {
-        assert_committed(&format!("{}.xml", doc.identifier), &doc.fmi2_xml);
+        assert_committed(&format!("{}.xml", doc.identifier), doc.fmi2_xml.as_deref().unwrap());
+        assert_committed(&format!("fmi3/{}.xml", doc.identifier), &doc.fmi3_xml);
+    }
+    for doc in fmi3_only_model_documents().unwrap() {
+        assert!(doc.fmi2_xml.is_none(), "{}", doc.identifier);
         assert_committed(&format!("fmi3/{}.xml", doc.identifier), &doc.fmi3_xml);
     }
 }
@@ -83,8 +87,9 @@ fn check_table<M: Model>() {
                     assert!(attrs.contains(s), "{name}: start {s} outside its declared range");
                 }
             }
-            Kind::Boolean { start, get, .. } => assert_eq!(Some(get(&model)), *start, "{name}"),
+            Kind::Boolean { start, get, .. } => assert_eq!(Some(get(&model, scalar.element)), *start, "{name}"),
             Kind::String { start, get, .. } => assert_eq!(Some(get(&model)), *start, "{name}"),
+            Kind::UInt64 { start, get, .. } => assert_eq!(get(&model), *start, "{name}"),
         }
         if v.causality == Causality::Output {
             assert_eq!(v.variability, Variability::Continuous, "{name}");
@@ -188,10 +193,11 @@ fn the_guid_is_the_hash_of_the_rendered_description() {
     // from the XML): putting the placeholder back must give the same hash.
     use hexa_airship::fmi::core::hash::{GUID_PLACEHOLDER, guid_of};
     for doc in model_documents().unwrap() {
-        let start = doc.fmi2_xml.find("guid=\"").unwrap() + 6;
-        let end = start + doc.fmi2_xml[start..].find('"').unwrap();
-        let stamped = &doc.fmi2_xml[start..end];
-        let unstamped = doc.fmi2_xml.replace(stamped, GUID_PLACEHOLDER);
+        let fmi2_xml = doc.fmi2_xml.clone().unwrap();
+        let start = fmi2_xml.find("guid=\"").unwrap() + 6;
+        let end = start + fmi2_xml[start..].find('"').unwrap();
+        let stamped = &fmi2_xml[start..end];
+        let unstamped = fmi2_xml.replace(stamped, GUID_PLACEHOLDER);
         assert_eq!(guid_of(&unstamped), stamped, "{}", doc.identifier);
         // Any change of the text, e.g. one unit, gives another GUID.
         assert_ne!(guid_of(&unstamped.replacen("unit=\"m\"", "unit=\"s\"", 1)), stamped);

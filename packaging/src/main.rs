@@ -5,7 +5,8 @@
 //! and `DIR/ambient.ssv`;
 //! `hexa_airship_packaging fmus LIBRARY OUTDIR` builds
 //! `OUTDIR/<modelIdentifier>.fmu` (FMI 2.0, `binaries/linux64/`),
-//! `OUTDIR/fmi3/<modelIdentifier>.fmu` (FMI 3.0, `binaries/x86_64-linux/`),
+//! `OUTDIR/fmi3/<modelIdentifier>.fmu` (FMI 3.0, `binaries/x86_64-linux/`;
+//! the FMI 3.0-only ensemble `HexaAirshipEnsemble` there alone),
 //! each with a copy of LIBRARY named `<modelIdentifier>.so`,
 //! `modelDescription.xml`, `documentation/index.html` and
 //! `documentation/model.md`, and `OUTDIR/HexaAirship.ssp` (the SSD, the two
@@ -16,7 +17,7 @@
 //! apart from the product's (`make bench-fmus` writes them to `target/fmu/bench/`).
 
 use hexa_airship::fmi::models::connections;
-use hexa_airship::fmi::{ModelDocument, bench_model_documents, model_documents, ssp};
+use hexa_airship::fmi::{ModelDocument, bench_model_documents, fmi3_only_model_documents, model_documents, ssp};
 use std::io::Write;
 use std::path::Path;
 use std::process::ExitCode;
@@ -115,8 +116,10 @@ fn write(path: &Path, text: &str) -> Result<(), String> {
 }
 
 fn write_descriptions(dir: &Path) -> Result<(), String> {
-    for doc in model_documents()? {
-        write(&dir.join(format!("{}.xml", doc.identifier)), &doc.fmi2_xml)?;
+    for doc in model_documents()?.into_iter().chain(fmi3_only_model_documents()?) {
+        if let Some(fmi2_xml) = &doc.fmi2_xml {
+            write(&dir.join(format!("{}.xml", doc.identifier)), fmi2_xml)?;
+        }
         write(&dir.join("fmi3").join(format!("{}.xml", doc.identifier)), &doc.fmi3_xml)?;
     }
     let ssp = ssp::documents()?;
@@ -152,7 +155,10 @@ fn archive(path: &Path, entries: &[(String, &[u8])]) -> Result<(), String> {
 fn fmu(doc: &ModelDocument, version: Version, binary: &[u8], path: &Path) -> Result<(), String> {
     let id = doc.identifier;
     let xml = match version {
-        Version::Fmi2 => &doc.fmi2_xml,
+        Version::Fmi2 => doc
+            .fmi2_xml
+            .as_ref()
+            .ok_or_else(|| format!("{id} has no FMI 2.0 description"))?,
         Version::Fmi3 => &doc.fmi3_xml,
     };
     let documentation = index_html(doc, version);
@@ -189,7 +195,9 @@ fn model_fmus(documents: Vec<ModelDocument>, library: &Path, out: &Path) -> Resu
     let binary = std::fs::read(library).map_err(|e| format!("{}: {e} (build the cdylib first)", library.display()))?;
     for doc in documents {
         let id = doc.identifier;
-        fmu(&doc, Version::Fmi2, &binary, &out.join(format!("{id}.fmu")))?;
+        if doc.fmi2_xml.is_some() {
+            fmu(&doc, Version::Fmi2, &binary, &out.join(format!("{id}.fmu")))?;
+        }
         fmu(
             &doc,
             Version::Fmi3,
@@ -202,6 +210,7 @@ fn model_fmus(documents: Vec<ModelDocument>, library: &Path, out: &Path) -> Resu
 
 fn build_fmus(library: &Path, out: &Path) -> Result<(), String> {
     model_fmus(model_documents()?, library, out)?;
+    model_fmus(fmi3_only_model_documents()?, library, out)?;
     write_connections(out)?;
     ssp_archive(out)
 }

@@ -210,9 +210,11 @@ impl StateCalls<'_> {
         match state {
             ModelState::StepMode | ModelState::StepFailed => !self.model_exchange,
             ModelState::EventMode | ModelState::ContinuousTimeMode => self.model_exchange,
-            ModelState::Instantiated | ModelState::InitializationMode | ModelState::Terminated | ModelState::Error => {
-                true
-            }
+            ModelState::Instantiated
+            | ModelState::ConfigurationMode
+            | ModelState::InitializationMode
+            | ModelState::Terminated
+            | ModelState::Error => true,
         }
     }
 

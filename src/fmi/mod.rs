@@ -28,5 +28,5 @@ pub mod fmi3;
 pub mod models;
 pub mod ssp;
 
-pub use documents::{ModelDocument, bench_model_documents, model_documents};
-pub use models::{ClosedLoopFmu, ControllerFmu, PASS_THROUGH_WIDTH, PassThroughFmu, PlantFmu};
+pub use documents::{ModelDocument, bench_model_documents, fmi3_only_model_documents, model_documents};
+pub use models::{ClosedLoopFmu, ControllerFmu, EnsembleFmu, PASS_THROUGH_WIDTH, PassThroughFmu, PlantFmu};

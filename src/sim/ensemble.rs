@@ -131,6 +131,57 @@ pub enum VehicleStatus {
     },
 }
 
+impl VehicleStatus {
+    /// The time of the last finite state of a diverged vehicle, s.
+    pub fn diverged_at_s(self) -> Option<f64> {
+        match self {
+            VehicleStatus::Flying => None,
+            VehicleStatus::Diverged { time_s } => Some(time_s),
+        }
+    }
+}
+
+/// One vehicle's dynamic state in an [`EnsembleDynamics`].
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct VehicleDynamics {
+    /// The plant state vector (`STATE_DIM` values, the layout of [`PlantState`]).
+    pub state: Vec<f64>,
+    /// The controller output held now.
+    pub held: ControllerOutput,
+    /// The rotor commands the next sample remembers (38), rad/s.
+    pub previous_cmd_rad_s: [f64; 6],
+    /// `Some(t)`: stopped after `t` s (its state is the one it had then).
+    pub diverged_at_s: Option<f64>,
+}
+
+impl VehicleDynamics {
+    fn is_finite(&self) -> bool {
+        let h = &self.held;
+        self.state.iter().all(|x| x.is_finite())
+            && h.rotor_speed_cmd_rad_s.iter().all(|x| x.is_finite())
+            && h.force_cmd_g_n.iter().all(|x| x.is_finite())
+            && h.force_magnitude_cmd_n.is_finite()
+            && h.torque_cmd_b_n_m.iter().all(|x| x.is_finite())
+            && h.attitude_cmd.to_array().iter().all(|x| x.is_finite())
+            && self.previous_cmd_rad_s.iter().all(|x| x.is_finite())
+            && self.diverged_at_s.is_none_or(f64::is_finite)
+    }
+}
+
+/// What advancing an [`Ensemble`] changes: the shared clock and each
+/// vehicle's [`VehicleDynamics`].
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct EnsembleDynamics {
+    /// Time, s.
+    pub time_s: f64,
+    /// The sample grid with the samples committed.
+    pub grid: SampleGrid,
+    /// The reference of the last sample.
+    pub reference: Reference,
+    /// Per vehicle.
+    pub vehicles: Vec<VehicleDynamics>,
+}
+
 /// What every vehicle shares and what does not change while advancing.
 #[derive(Debug, Clone)]
 struct Shared {
@@ -227,6 +278,13 @@ impl Ensemble {
     /// configuration that `ClosedLoop::new` refuses (the error names the
     /// vehicle).
     pub fn new(config: &ClosedLoopConfig, ambients: &[Ambient]) -> Result<Self, ParamError> {
+        Self::new_at(config, ambients, 0.0)
+    }
+
+    /// As [`Ensemble::new`], with the clock starting at `start_time_s`, as
+    /// [`super::ClosedLoop::new_at`] starts one vehicle.
+    pub fn new_at(config: &ClosedLoopConfig, ambients: &[Ambient], start_time_s: f64) -> Result<Self, ParamError> {
+        crate::params::check_finite("start_time_s", start_time_s)?;
         if ambients.is_empty() {
             return Err(ParamError::new("N", 0.0, "an ensemble needs at least one vehicle"));
         }
@@ -273,11 +331,11 @@ impl Ensemble {
                 controller,
                 timeline: Timeline::new(mission),
                 h_s: config.integration_step_s,
-                start_time_s: 0.0,
+                start_time_s,
             },
             clock: Clock {
-                time_s: 0.0,
-                grid: SampleGrid::new(config.controller_period_s, 0.0),
+                time_s: start_time_s,
+                grid: SampleGrid::new(config.controller_period_s, start_time_s),
                 reference,
             },
             groups,
@@ -303,6 +361,10 @@ impl Ensemble {
     /// Never true: an ensemble has at least one vehicle.
     pub fn is_empty(&self) -> bool {
         self.ambients.is_empty()
+    }
+    /// The start time of the run, s.
+    pub fn start_time_s(&self) -> f64 {
+        self.shared.start_time_s
     }
     /// Current time, s (shared by all vehicles).
     pub fn time_s(&self) -> f64 {
@@ -386,6 +448,121 @@ impl Ensemble {
         for (x, value) in group.state.iter_mut().zip(state.vector.iter()) {
             x.0[lane] = *value;
         }
+    }
+
+    /// What advancing changed: the clock and every vehicle's state, held
+    /// command and status (for a saved FMU state; everything else derives
+    /// from the configuration and the ambients).
+    pub fn dynamics(&self) -> EnsembleDynamics {
+        EnsembleDynamics {
+            time_s: self.clock.time_s,
+            grid: self.clock.grid,
+            reference: self.clock.reference,
+            vehicles: (0..self.len()).map(|i| self.vehicle_dynamics(i)).collect(),
+        }
+    }
+
+    /// Vehicle `i`'s part of [`Ensemble::dynamics`]. Panics if `i >= N`.
+    pub fn vehicle_dynamics(&self, vehicle: usize) -> VehicleDynamics {
+        let (group, lane) = self.lane(vehicle);
+        VehicleDynamics {
+            state: group.state.map(|x| x.lane(lane)).to_vec(),
+            held: self.held_output(vehicle),
+            previous_cmd_rad_s: group.previous_cmd_rad_s.map(|x| x.lane(lane)),
+            diverged_at_s: self.status(vehicle).diverged_at_s(),
+        }
+    }
+
+    /// Puts vehicle `i` back to `saved` (its state, held command, status).
+    /// Panics if `i >= N`.
+    pub fn restore_vehicle(&mut self, vehicle: usize, saved: &VehicleDynamics) {
+        let group = &mut self.groups[vehicle / LANES];
+        let lane = vehicle % LANES;
+        for (x, value) in group.state.iter_mut().zip(&saved.state) {
+            x.0[lane] = *value;
+        }
+        let h = &mut group.held;
+        let out = &saved.held;
+        for (x, value) in h.rotor_speed_cmd_rad_s.iter_mut().zip(out.rotor_speed_cmd_rad_s.iter()) {
+            x.0[lane] = *value;
+        }
+        for (x, value) in h.force_cmd_g_n.iter_mut().zip(out.force_cmd_g_n.iter()) {
+            x.0[lane] = *value;
+        }
+        h.force_magnitude_cmd_n.0[lane] = out.force_magnitude_cmd_n;
+        for (x, value) in h.torque_cmd_b_n_m.iter_mut().zip(out.torque_cmd_b_n_m.iter()) {
+            x.0[lane] = *value;
+        }
+        for (x, value) in h.attitude_cmd_rad.iter_mut().zip(out.attitude_cmd.to_array()) {
+            x.0[lane] = value;
+        }
+        for (x, value) in group.previous_cmd_rad_s.iter_mut().zip(saved.previous_cmd_rad_s) {
+            x.0[lane] = value;
+        }
+        group.diverged_at_s[lane] = saved.diverged_at_s.unwrap_or(f64::NAN);
+    }
+
+    /// Stops vehicle `i` at `kept` (its last good state and command), as if
+    /// it had stopped being finite after `time_s`: a model that finds a
+    /// vehicle outside its physical range stops it this way. Panics if `i >= N`.
+    pub fn stop_vehicle(&mut self, vehicle: usize, kept: &VehicleDynamics, time_s: f64) {
+        self.restore_vehicle(
+            vehicle,
+            &VehicleDynamics {
+                diverged_at_s: Some(time_s),
+                ..kept.clone()
+            },
+        );
+    }
+
+    /// Takes over `saved` (from an ensemble of the same configuration and
+    /// ambients; checked: as many vehicles, finite, the same sample grid).
+    pub fn adopt(&mut self, saved: &EnsembleDynamics) -> Result<(), String> {
+        if saved.vehicles.len() != self.len() {
+            return Err(format!(
+                "the saved ensemble has {} vehicles, not N = {}",
+                saved.vehicles.len(),
+                self.len()
+            ));
+        }
+        if !saved.time_s.is_finite() || saved.time_s < self.shared.start_time_s {
+            return Err(format!(
+                "the saved time {} s is not finite or before the start",
+                saved.time_s
+            ));
+        }
+        // The grid: the same period and first sample, at most one sample past the time.
+        let period = self.clock.grid.period_s();
+        let elapsed_samples = (saved.time_s - self.shared.start_time_s) / period;
+        if saved.grid.committed_samples() as f64 > elapsed_samples + 2.0 {
+            return Err("the saved sample count does not fit the saved time".into());
+        }
+        let mut grid = self.clock.grid;
+        for _ in 0..saved.grid.committed_samples() {
+            grid.commit();
+        }
+        if grid != saved.grid {
+            return Err("the saved sample grid is not this ensemble's".into());
+        }
+        let reference_finite =
+            saved.reference.position_m.iter().all(|x| x.is_finite()) && saved.reference.heading_rad.is_finite();
+        if !reference_finite {
+            return Err("the saved reference is not finite".into());
+        }
+        for (i, v) in saved.vehicles.iter().enumerate() {
+            if v.state.len() != STATE_DIM || !v.is_finite() {
+                return Err(format!("the saved state of vehicle {} is not a finite state", i + 1));
+            }
+        }
+        for (i, v) in saved.vehicles.iter().enumerate() {
+            self.restore_vehicle(i, v);
+        }
+        self.clock = Clock {
+            time_s: saved.time_s,
+            grid,
+            reference: saved.reference,
+        };
+        Ok(())
     }
 
     /// Vehicle `i` now, as [`super::ClosedLoop::sample`] records it.

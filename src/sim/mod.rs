@@ -5,5 +5,5 @@ pub mod ensemble;
 pub mod history;
 
 pub use closed_loop::{Checkpoint, ClosedLoop, ClosedLoopConfig, SimError};
-pub use ensemble::{Ensemble, InstructionSet, LANES, VehicleStatus};
+pub use ensemble::{Ensemble, EnsembleDynamics, InstructionSet, LANES, VehicleDynamics, VehicleStatus};
 pub use history::{History, Sample};

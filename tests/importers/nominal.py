@@ -19,6 +19,7 @@ FMU_DIR = ROOT / "target" / "fmu"
 SSP_PATH = FMU_DIR / "HexaAirship.ssp"
 MISSION_BIN = ROOT / "target" / "release" / "airship_mission"
 PLANT, CONTROLLER, CLOSED_LOOP = "HexaAirshipPlant", "HexaAirshipController", "HexaAirship"
+ENSEMBLE = "HexaAirshipEnsemble"  # FMI 3.0 only
 
 STOP_TIME_S = 150.0
 STEP_S = 0.001

@@ -1,7 +1,8 @@
 """The FMUs added beside the FMI 2.0 co-simulation ones pass both checkers:
 `fmpy validate` (XSD, names, ModelStructure, start values, units) and
 fmu-manipulation-toolbox's `fmutool -check` (XSD and semantic rules): the
-three FMI 3.0 FMUs, and the FMI 2.0 plant, now co-simulation and model
+three FMI 3.0 FMUs, the FMI 3.0-only ensemble (arrays sized by the
+structural parameter N), and the FMI 2.0 plant, now co-simulation and model
 exchange. The one binary exports every function of both APIs."""
 
 from __future__ import annotations
@@ -15,12 +16,13 @@ from pathlib import Path
 import pytest
 from fmpy.validation import validate_fmu
 
-from nominal import CLOSED_LOOP, CONTROLLER, PLANT, Version, fmu_path
+from nominal import CLOSED_LOOP, CONTROLLER, ENSEMBLE, PLANT, Version, fmu_path
 
 NEW_FMUS = [
     (PLANT, Version.FMI3),
     (CONTROLLER, Version.FMI3),
     (CLOSED_LOOP, Version.FMI3),
+    (ENSEMBLE, Version.FMI3),
     (PLANT, Version.FMI2),
 ]
 

@@ -36,6 +36,18 @@ pub trait Instance: Send {
     fn describe(&self, vr: u32) -> Option<(String, &'static str)>;
     /// The number of value references (scalar variables) of the model.
     fn value_count(&self) -> usize;
+    /// True if a variable's size is a structural parameter (FMI 3.0 arrays):
+    /// then a value reference may stand for many values.
+    fn has_sized_arrays(&self) -> bool;
+    /// How many values `vrs` stand for now; `Err` names an unknown one.
+    fn values_named(&self, vrs: &[u32]) -> Result<usize, u32>;
+    fn get_real_values(&mut self, function: &str, vrs: &[u32], values: &mut [f64]) -> Status;
+    fn set_real_values(&mut self, function: &str, vrs: &[u32], values: &[f64]) -> Status;
+    fn get_boolean_values(&mut self, function: &str, vrs: &[u32], values: &mut [bool]) -> Status;
+    fn get_uint64(&mut self, function: &str, vrs: &[u32], values: &mut [u64]) -> Status;
+    fn set_uint64(&mut self, function: &str, vrs: &[u32], values: &[u64]) -> Status;
+    fn enter_configuration_mode(&mut self, function: &str) -> Status;
+    fn exit_configuration_mode(&mut self, function: &str) -> Status;
     fn do_step(&mut self, function: &str, current_s: f64, step_s: f64) -> Status;
     fn last_successful_time_s(&self) -> f64;
     fn wants_to_terminate(&self) -> bool;
@@ -108,6 +120,33 @@ impl<M: CoSimulation> Instance for Session<M> {
     }
     fn value_count(&self) -> usize {
         self.table().scalars().len()
+    }
+    fn has_sized_arrays(&self) -> bool {
+        self.table().has_sized_arrays()
+    }
+    fn values_named(&self, vrs: &[u32]) -> Result<usize, u32> {
+        Session::values_named(self, vrs)
+    }
+    fn get_real_values(&mut self, function: &str, vrs: &[u32], values: &mut [f64]) -> Status {
+        Session::get_real_values(self, function, vrs, values)
+    }
+    fn set_real_values(&mut self, function: &str, vrs: &[u32], values: &[f64]) -> Status {
+        Session::set_real_values(self, function, vrs, values)
+    }
+    fn get_boolean_values(&mut self, function: &str, vrs: &[u32], values: &mut [bool]) -> Status {
+        Session::get_boolean_values(self, function, vrs, values)
+    }
+    fn get_uint64(&mut self, function: &str, vrs: &[u32], values: &mut [u64]) -> Status {
+        Session::get_uint64(self, function, vrs, values)
+    }
+    fn set_uint64(&mut self, function: &str, vrs: &[u32], values: &[u64]) -> Status {
+        Session::set_uint64(self, function, vrs, values)
+    }
+    fn enter_configuration_mode(&mut self, function: &str) -> Status {
+        Session::enter_configuration_mode(self, function)
+    }
+    fn exit_configuration_mode(&mut self, function: &str) -> Status {
+        Session::exit_configuration_mode(self, function)
     }
     fn do_step(&mut self, function: &str, current_s: f64, step_s: f64) -> Status {
         Session::do_step(self, function, current_s, step_s)

@@ -3,6 +3,7 @@
 //! and content hashes. No C types and no FMI version live here; the bindings
 //! ([`super::fmi2`]) map their entry points onto it.
 
+mod arrays;
 mod exchange;
 mod fmu_state;
 pub mod hash;
@@ -28,6 +29,6 @@ pub use model::{CoSimulation, DefaultExperiment, Model, ModelExchange, StepError
 pub use session::{ModelState, Session, Snapshot};
 pub use status::{Outcome, Status};
 pub use table::{
-    Causality, GetBool, GetReal, GetString, Initial, Kind, RealAttrs, Refs, Scalar, SetBool, SetReal, SetString,
-    StatePair, TableBuilder, Variability, Variable, VariableTable,
+    Causality, Dimension, GetBool, GetReal, GetString, GetU64, Initial, Kind, RealAttrs, Refs, Rows, Scalar, SetBool,
+    SetReal, SetString, SetU64, StatePair, TableBuilder, Variability, Variable, VariableTable,
 };

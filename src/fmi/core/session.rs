@@ -26,6 +26,8 @@ use std::sync::Arc;
 pub enum ModelState {
     /// After instantiation or reset.
     Instantiated,
+    /// FMI 3.0 Configuration Mode: structural parameters may be set.
+    ConfigurationMode,
     /// Between entering and leaving initialization mode.
     InitializationMode,
     /// Model exchange: event mode.
@@ -48,6 +50,7 @@ impl ModelState {
     pub fn name(self) -> &'static str {
         match self {
             ModelState::Instantiated => "instantiated",
+            ModelState::ConfigurationMode => "configuration mode",
             ModelState::InitializationMode => "initialization mode",
             ModelState::EventMode => "event mode",
             ModelState::ContinuousTimeMode => "continuous-time mode",
@@ -155,6 +158,10 @@ impl<M: Model> Session<M> {
 
     // Model exchange (core::exchange) drives the session through these.
 
+    /// The table, shared (to read it while the model is written).
+    pub(super) fn shared_table(&self) -> Arc<VariableTable<M>> {
+        Arc::clone(&self.table)
+    }
     /// The model, to set its continuous states or time.
     pub(super) fn model_mut(&mut self) -> &mut M {
         &mut self.model
@@ -296,6 +303,10 @@ impl<M: Model> Session<M> {
     pub fn settable(&self, variable: &Variable<M>) -> bool {
         let input = variable.causality == Causality::Input;
         let parameter = variable.causality == Causality::Parameter;
+        if variable.causality == Causality::StructuralParameter {
+            // FMI 3.0 section 2.3.4: fixed structural parameters in Configuration Mode only.
+            return self.state == ModelState::ConfigurationMode;
+        }
         match self.state {
             ModelState::Instantiated | ModelState::InitializationMode => input || parameter,
             ModelState::StepMode | ModelState::EventMode => {
@@ -474,7 +485,7 @@ impl<M: Model> Session<M> {
     /// Strings). Parameters set before step mode are only marked for the next
     /// initialization; tunable ones set between steps are applied at once,
     /// and the whole batch is undone if the model rejects them.
-    fn write_batch(
+    pub(super) fn write_batch(
         &mut self,
         function: &str,
         parameters: bool,
@@ -507,12 +518,12 @@ impl<M: Model> Session<M> {
         for (&vr, out) in vrs.iter().zip(values.iter_mut()) {
             match table.scalar(vr) {
                 Some((
-                    _,
+                    scalar,
                     Variable {
                         kind: Kind::Boolean { get, .. },
                         ..
                     },
-                )) => *out = get(&self.model),
+                )) => *out = get(&self.model, scalar.element),
                 Some(_) => return self.wrong_type(function, vr, "Boolean"),
                 None => return self.unknown(function, vr),
             }
@@ -533,14 +544,14 @@ impl<M: Model> Session<M> {
         self.write_batch(function, parameters, |model| {
             for (&vr, &x) in vrs.iter().zip(values) {
                 if let Some((
-                    _,
+                    scalar,
                     Variable {
                         kind: Kind::Boolean { set: Some(set), .. },
                         ..
                     },
                 )) = table.scalar(vr)
                 {
-                    set(model, x);
+                    set(model, scalar.element, x);
                 }
             }
             Ok(())
@@ -647,15 +658,30 @@ impl<M: Model> Session<M> {
         }
         for (vr, scalar) in self.table.scalars().iter().enumerate() {
             let variable = &self.table.variables()[scalar.variable];
-            if !matches!(variable.causality, Causality::Parameter | Causality::Input) {
+            if !matches!(
+                variable.causality,
+                Causality::Parameter | Causality::Input | Causality::StructuralParameter
+            ) {
                 continue;
             }
-            if let Kind::Real { attrs, get, .. } = &variable.kind {
-                let x = get(&snapshot.model, scalar.element);
+            if let Kind::UInt64 { range, get, .. } = &variable.kind {
+                let n = get(&snapshot.model);
+                if !(range.0..=range.1).contains(&n) {
+                    return Err(format!(
+                        "the saved {} = {n} is outside [{}, {}]",
+                        variable.name, range.0, range.1
+                    ));
+                }
+            }
+            let Kind::Real { attrs, get, .. } = &variable.kind else {
+                continue;
+            };
+            for element in scalar.element..scalar.element + variable.values_per_reference(&snapshot.model) {
+                let x = get(&snapshot.model, element);
                 if !(x.is_finite() && attrs.contains(x)) {
                     return Err(format!(
                         "the saved {} = {x} (value reference {vr}) is outside its declared range [{}, {}]",
-                        variable.element_name(scalar.element),
+                        variable.element_name(element),
                         attrs.min.unwrap_or(f64::NEG_INFINITY),
                         attrs.max.unwrap_or(f64::INFINITY)
                     ));
@@ -691,6 +717,12 @@ impl<M: Model> Session<M> {
     /// A model at its start values with every parameter and input of `saved`.
     fn settable_values_on_fresh_model(&self, saved: &M) -> Result<M, String> {
         let mut model = M::new()?;
+        // Structural parameters first: they size the arrays copied after them.
+        for variable in self.table.variables() {
+            if let Kind::UInt64 { get, set, .. } = &variable.kind {
+                set(&mut model, get(saved));
+            }
+        }
         for scalar in self.table.scalars() {
             let variable = &self.table.variables()[scalar.variable];
             if !matches!(variable.causality, Causality::Parameter | Causality::Input) {
@@ -699,10 +731,14 @@ impl<M: Model> Session<M> {
             match &variable.kind {
                 Kind::Real {
                     get, set: Some(set), ..
-                } => set(&mut model, scalar.element, get(saved, scalar.element)),
+                } => {
+                    for element in scalar.element..scalar.element + variable.values_per_reference(saved) {
+                        set(&mut model, element, get(saved, element));
+                    }
+                }
                 Kind::Boolean {
                     get, set: Some(set), ..
-                } => set(&mut model, get(saved)),
+                } => set(&mut model, scalar.element, get(saved, scalar.element)),
                 Kind::String {
                     get, set: Some(set), ..
                 } => {

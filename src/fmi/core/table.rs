@@ -27,6 +27,9 @@ pub enum Causality {
     Local,
     /// The independent variable, time (`independent`).
     Independent,
+    /// FMI 3.0 only: a parameter that sets the size of arrays
+    /// (`structuralParameter`), set in Configuration Mode.
+    StructuralParameter,
 }
 
 impl Causality {
@@ -39,6 +42,7 @@ impl Causality {
             Causality::Output => "output",
             Causality::Local => "local",
             Causality::Independent => "independent",
+            Causality::StructuralParameter => "structuralParameter",
         }
     }
 }
@@ -93,10 +97,16 @@ pub type GetReal<M> = Box<dyn Fn(&M, usize) -> f64 + Send + Sync>;
 /// checked the value alone (finite, within the declared range) before, and
 /// rules between values are checked when the model is (re)initialized.
 pub type SetReal<M> = Box<dyn Fn(&mut M, usize, f64) + Send + Sync>;
-/// Reads a Boolean.
-pub type GetBool<M> = Box<dyn Fn(&M) -> bool + Send + Sync>;
-/// Writes a Boolean.
-pub type SetBool<M> = Box<dyn Fn(&mut M, bool) + Send + Sync>;
+/// Reads element `i` of a Boolean variable.
+pub type GetBool<M> = Box<dyn Fn(&M, usize) -> bool + Send + Sync>;
+/// Writes element `i` of a Boolean variable.
+pub type SetBool<M> = Box<dyn Fn(&mut M, usize, bool) + Send + Sync>;
+/// Reads a UInt64.
+pub type GetU64<M> = Box<dyn Fn(&M) -> u64 + Send + Sync>;
+/// Writes a UInt64 (checked against its range by the caller first).
+pub type SetU64<M> = Box<dyn Fn(&mut M, u64) + Send + Sync>;
+/// The number of rows of an array whose size is a structural parameter.
+pub type Rows<M> = Box<dyn Fn(&M) -> usize + Send + Sync>;
 /// Reads a String.
 pub type GetString<M> = Box<dyn Fn(&M) -> &str + Send + Sync>;
 /// Writes a String; `Err` says why the text alone is not acceptable.
@@ -177,6 +187,17 @@ pub enum Kind<M> {
         /// Writes the value.
         set: Option<SetString<M>>,
     },
+    /// FMI 3.0 `UInt64` (a structural parameter: an array size).
+    UInt64 {
+        /// Start value.
+        start: u64,
+        /// Smallest and largest value (inclusive).
+        range: (u64, u64),
+        /// Reads the value.
+        get: GetU64<M>,
+        /// Writes the value.
+        set: SetU64<M>,
+    },
 }
 
 impl<M> Kind<M> {
@@ -186,6 +207,7 @@ impl<M> Kind<M> {
             Kind::Real { .. } => "Real",
             Kind::Boolean { .. } => "Boolean",
             Kind::String { .. } => "String",
+            Kind::UInt64 { .. } => "UInt64",
         }
     }
 }
@@ -208,12 +230,42 @@ pub struct Variable<M> {
     pub kind: Kind<M>,
     /// Value reference of the first element; the others follow.
     pub first_value_reference: u32,
+    /// For an FMI 3.0 array whose row count is a structural parameter: its
+    /// shape. Such a variable is one scalar with one value reference that
+    /// stands for all its elements (row-major); `len` is 1.
+    pub dimension: Option<Dimension<M>>,
+}
+
+/// The shape of an array variable `x[rows, columns]` whose row count is the
+/// value of a structural parameter (FMI 3.0 `<Dimension valueReference>`).
+pub struct Dimension<M> {
+    /// Value reference of the structural parameter that counts the rows.
+    pub rows_value_reference: u32,
+    /// Columns of each row (a second, fixed `<Dimension start>` if > 1).
+    pub columns: usize,
+    /// The number of rows now (the structural parameter's value).
+    pub rows: Rows<M>,
 }
 
 impl<M> Variable<M> {
     /// True if it holds more than one element.
     pub fn is_array(&self) -> bool {
         self.len > 1
+    }
+
+    /// True if its size is a structural parameter (an FMI 3.0 array).
+    pub fn is_sized(&self) -> bool {
+        self.dimension.is_some()
+    }
+
+    /// The number of values the variable's value reference stands for now:
+    /// 1 for an element of a fixed-size variable, rows x columns for a
+    /// sized array.
+    pub fn values_per_reference(&self, model: &M) -> usize {
+        match &self.dimension {
+            Some(d) => (d.rows)(model) * d.columns,
+            None => 1,
+        }
     }
 
     /// The structured name of element `i` (0-based): `r[1]`, or `name` for a scalar.
@@ -291,6 +343,10 @@ impl<M> VariableTable<M> {
     pub fn variable(&self, name: &str) -> Option<&Variable<M>> {
         self.variables.iter().find(|v| v.name == name)
     }
+    /// True if a variable's size is a structural parameter (FMI 3.0 arrays).
+    pub fn has_sized_arrays(&self) -> bool {
+        self.variables.iter().any(Variable::is_sized)
+    }
     /// The continuous states and their derivatives, in the order of the
     /// model's state vector (empty for a co-simulation-only model).
     pub fn continuous_states(&self) -> &[StatePair] {
@@ -361,6 +417,7 @@ impl<M: 'static> TableBuilder<M> {
             initial: d.initial,
             kind,
             first_value_reference: first,
+            dimension: None,
         });
         (0..d.len)
             .map(|element| {
@@ -483,8 +540,8 @@ impl<M: 'static> TableBuilder<M> {
             },
             Kind::Boolean {
                 start: Some(start),
-                get: Box::new(get),
-                set: Some(Box::new(set)),
+                get: Box::new(move |m, _| get(m)),
+                set: Some(Box::new(move |m, _, x| set(m, x))),
             },
         )[0]
     }
@@ -513,6 +570,130 @@ impl<M: 'static> TableBuilder<M> {
                 set: Some(Box::new(set)),
             },
         )[0]
+    }
+
+    /// A fixed `UInt64` structural parameter (FMI 3.0) in `range`, set in
+    /// Configuration Mode: the row count of the sized arrays that name it.
+    pub fn structural_parameter(
+        &mut self,
+        name: &str,
+        start: u64,
+        range: (u64, u64),
+        description: &str,
+        get: impl Fn(&M) -> u64 + Send + Sync + 'static,
+        set: impl Fn(&mut M, u64) + Send + Sync + 'static,
+    ) -> u32 {
+        if !(range.0..=range.1).contains(&start) {
+            self.errors.push(format!("{name}: start {start} outside {range:?}"));
+        }
+        self.push(
+            Declaration {
+                name,
+                len: 1,
+                description,
+                causality: Causality::StructuralParameter,
+                variability: Variability::Fixed,
+                initial: None,
+            },
+            Kind::UInt64 {
+                start,
+                range,
+                get: Box::new(get),
+                set: Box::new(set),
+            },
+        )[0]
+    }
+
+    /// Makes the variable just declared at `vr` an array of `rows(model)`
+    /// rows of `columns` (row-major), its row count the structural parameter
+    /// `rows_vr`; its start values (if any) are one row's, repeated.
+    fn size_by(&mut self, vr: u32, rows_vr: u32, columns: usize, rows: impl Fn(&M) -> usize + Send + Sync + 'static) {
+        let structural = self
+            .scalars
+            .get(rows_vr as usize)
+            .map(|s| &self.variables[s.variable])
+            .is_some_and(|v| matches!(v.kind, Kind::UInt64 { .. }));
+        if !structural {
+            self.errors
+                .push(format!("value reference {rows_vr} is not a structural parameter"));
+            return;
+        }
+        let variable = self.scalars[vr as usize].variable;
+        self.variables[variable].dimension = Some(Dimension {
+            rows_value_reference: rows_vr,
+            columns,
+            rows: Box::new(rows),
+        });
+    }
+
+    /// A Real output array `name[N, columns]` (FMI 3.0), `N` the structural
+    /// parameter `rows_vr`; `get(model, k)` reads element `k`, row-major.
+    #[allow(clippy::too_many_arguments)]
+    pub fn sized_output<G>(
+        &mut self,
+        name: &str,
+        (rows_vr, columns): (u32, usize),
+        rows: impl Fn(&M) -> usize + Send + Sync + 'static,
+        attrs: RealAttrs,
+        description: &str,
+        get: G,
+    ) -> u32
+    where
+        G: Fn(&M, usize) -> f64 + Send + Sync + 'static,
+    {
+        let vr = self.output(name, 1, attrs, description, get)[0];
+        self.size_by(vr, rows_vr, columns, rows);
+        vr
+    }
+
+    /// A Real parameter array `name[N]` (FMI 3.0), every element starting
+    /// at `start`.
+    #[allow(clippy::too_many_arguments)]
+    pub fn sized_parameter<G, S>(
+        &mut self,
+        name: &str,
+        rows_vr: u32,
+        rows: impl Fn(&M) -> usize + Send + Sync + 'static,
+        (start, variability): (f64, Variability),
+        attrs: RealAttrs,
+        description: &str,
+        (get, set): (G, S),
+    ) -> u32
+    where
+        G: Fn(&M, usize) -> f64 + Send + Sync + 'static,
+        S: Fn(&mut M, usize, f64) + Send + Sync + 'static,
+    {
+        let vr = self.parameter(name, &[start], variability, attrs, description, get, set)[0];
+        self.size_by(vr, rows_vr, 1, rows);
+        vr
+    }
+
+    /// A Boolean output array `name[N]` (FMI 3.0), discrete.
+    pub fn sized_boolean_output(
+        &mut self,
+        name: &str,
+        rows_vr: u32,
+        rows: impl Fn(&M) -> usize + Send + Sync + 'static,
+        description: &str,
+        get: impl Fn(&M, usize) -> bool + Send + Sync + 'static,
+    ) -> u32 {
+        let vr = self.push(
+            Declaration {
+                name,
+                len: 1,
+                description,
+                causality: Causality::Output,
+                variability: Variability::Discrete,
+                initial: Some(Initial::Calculated),
+            },
+            Kind::Boolean {
+                start: None,
+                get: Box::new(get),
+                set: None,
+            },
+        )[0];
+        self.size_by(vr, rows_vr, 1, rows);
+        vr
     }
 
     /// Real locals `name[1..n]` (continuous, computed by the model), read by

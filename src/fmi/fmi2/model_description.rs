@@ -226,13 +226,18 @@ fn indices<M>(table: &VariableTable<M>, refs: &[u32]) -> Result<String, String> 
     Ok(indices.iter().map(|i| i.to_string()).collect::<Vec<_>>().join(" "))
 }
 
-fn scalar_variables<M>(table: &VariableTable<M>) -> Vec<ScalarVariable> {
+/// The scalar variables; a table with FMI 3.0-only variables (UInt64,
+/// arrays sized by a structural parameter) has no FMI 2.0 description.
+fn scalar_variables<M>(table: &VariableTable<M>) -> Result<Vec<ScalarVariable>, String> {
     table
         .scalars()
         .iter()
         .enumerate()
         .map(|(vr, s)| {
             let v = &table.variables()[s.variable];
+            if v.is_sized() {
+                return Err(format!("{} is an FMI 3.0 array, which FMI 2.0 cannot describe", v.name));
+            }
             let kind = match &v.kind {
                 Kind::Real { attrs, starts, .. } => KindXml::Real {
                     unit: attrs.unit,
@@ -244,8 +249,9 @@ fn scalar_variables<M>(table: &VariableTable<M>) -> Vec<ScalarVariable> {
                 },
                 Kind::Boolean { start, .. } => KindXml::Boolean { start: *start },
                 Kind::String { start, .. } => KindXml::String { start: *start },
+                Kind::UInt64 { .. } => return Err(format!("{} is a UInt64, which FMI 2.0 does not have", v.name)),
             };
-            ScalarVariable {
+            Ok(ScalarVariable {
                 name: v.element_name(s.element),
                 value_reference: vr as u32,
                 description: if v.is_array() {
@@ -257,7 +263,7 @@ fn scalar_variables<M>(table: &VariableTable<M>) -> Vec<ScalarVariable> {
                 variability: v.variability.as_str(),
                 initial: v.initial.map(|i| i.as_str()),
                 kind,
-            }
+            })
         })
         .collect()
 }
@@ -344,7 +350,7 @@ fn render<M: Model>(table: &VariableTable<M>) -> Result<String, String> {
             step_size: experiment.step_size_s,
         },
         model_variables: ModelVariables {
-            variables: scalar_variables(table),
+            variables: scalar_variables(table)?,
         },
         model_structure: ModelStructure {
             outputs: Unknowns { unknowns: outputs },

@@ -4,8 +4,10 @@
 //! asks the state table whether the call is allowed now, and hands the call
 //! to the version-neutral instance, catching any panic so that none unwinds
 //! into the host. Functions for features this FMU does not have (clocks,
-//! scheduled execution, structural parameters, partial derivatives) are
-//! refused with the reason.
+//! scheduled execution, partial derivatives) are refused with the reason;
+//! structural parameters and Configuration Mode serve the models that have
+//! them (the ensemble), arrays sized by them included (`nValues` counted
+//! per value reference).
 //!
 //! Safety contract of every function (the `# Safety` sections): the
 //! instance is null (refused) or a live one from an `fmi3Instantiate*`
@@ -25,7 +27,7 @@ use crate::fmi::c_abi::{
     OwnedStates, StateCalls, guarded, install_panic_hook, panic_message, slice, slice_mut, strings,
 };
 use crate::fmi::core::{Category, CoSimulation, Instance, Logger, ModelState, Session, Status};
-use crate::fmi::models::registry::{Visitor, for_each_instantiable_model};
+use crate::fmi::models::registry::{Visitor, for_each_fmi3_instantiable_model};
 use std::ffi::{CStr, CString, c_char};
 use std::panic::{AssertUnwindSafe, catch_unwind};
 use std::sync::Arc;
@@ -252,7 +254,7 @@ unsafe fn instantiate(request: InstanceRequest, refusal: Option<String>) -> Fmi3
             found: None,
             problems: Vec::new(),
         };
-        for_each_instantiable_model(&mut finder);
+        for_each_fmi3_instantiable_model(&mut finder);
         match (finder.found, finder.logger) {
             (Some((inner, time_value_reference)), _) => Box::into_raw(Box::new(Fmi3Instance {
                 inner,
@@ -573,10 +575,12 @@ fn no_variables_of(inst: &mut Fmi3Instance, call: Call, type_name: &str, vrs: &[
     }
 }
 
-/// Every variable of this FMU is a scalar: `nValues` must equal `nvr`, and
-/// neither may be more than the model has variables (checked before any
-/// memory is touched or allocated for them).
-fn check_counts(inst: &mut Fmi3Instance, call: Call, nvr: usize, n_values: usize) -> Result<(), Status> {
+/// Checks the counts before any memory is touched or allocated for them:
+/// `nvr` may not be more than the model has variables; for a model whose
+/// value references each name one value (every model but the ensemble, and
+/// every type but Float64 and Boolean), `nValues` must equal `nvr`. The
+/// values of a model with sized arrays are counted by [`check_array_counts`].
+fn check_counts(inst: &mut Fmi3Instance, call: Call, nvr: usize, n_values: usize, arrays: bool) -> Result<(), Status> {
     let count = inst.inner.value_count() + 1; // and `time`
     if nvr > count {
         Err(inst.inner.fail(&format!(
@@ -584,12 +588,43 @@ fn check_counts(inst: &mut Fmi3Instance, call: Call, nvr: usize, n_values: usize
             call.name(),
             inst.inner.identifier()
         )))
-    } else if nvr == n_values {
+    } else if nvr == n_values || (arrays && inst.inner.has_sized_arrays()) {
         Ok(())
     } else {
         Err(inst.inner.fail(&format!(
-            "{}: nValues = {n_values}, but the {nvr} value references name {nvr} values (every variable of this FMU is a scalar)",
+            "{}: nValues = {n_values}, but the {nvr} value references name {nvr} values (each of them one value)",
             call.name()
+        )))
+    }
+}
+
+/// For a model with sized arrays: `nValues` must be the number of values
+/// the value references stand for now (an array's rows times columns,
+/// FMI 3.0 section 2.2.6.4), checked before `values` is read or written.
+fn check_array_counts(inst: &mut Fmi3Instance, call: Call, vrs: &[u32], n_values: usize) -> Result<(), Status> {
+    let time = inst.time_value_reference;
+    let mut named = 0usize;
+    for &vr in vrs {
+        named = named.saturating_add(if vr == time {
+            1
+        } else {
+            match inst.inner.values_named(&[vr]) {
+                Ok(n) => n,
+                Err(vr) => {
+                    return Err(inst
+                        .inner
+                        .fail(&format!("{}: unknown value reference {vr}", call.name())));
+                }
+            }
+        });
+    }
+    if named == n_values {
+        Ok(())
+    } else {
+        Err(inst.inner.fail(&format!(
+            "{}: nValues = {n_values}, but the {} value references stand for {named} values now (an array counts rows x columns; N is set in Configuration Mode)",
+            call.name(),
+            vrs.len()
         )))
     }
 }
@@ -612,7 +647,7 @@ pub unsafe extern "C" fn fmi3GetFloat64(
         call,
         || format!("{}(nValueReferences={nvr})", call.name()),
         |inst| {
-            if let Err(status) = check_counts(inst, call, nvr, n_values) {
+            if let Err(status) = check_counts(inst, call, nvr, n_values, true) {
                 return status;
             }
             // SAFETY: arrays of the given lengths by the contract.
@@ -621,6 +656,9 @@ pub unsafe extern "C" fn fmi3GetFloat64(
             }) else {
                 return null(inst, call, "valueReferences or values");
             };
+            if inst.inner.has_sized_arrays() {
+                return get_float64_arrays(inst, call, vrs, out);
+            }
             let time = inst.time_value_reference;
             if !vrs.contains(&time) {
                 return inst.inner.get_real(call.name(), vrs, out);
@@ -639,6 +677,34 @@ pub unsafe extern "C" fn fmi3GetFloat64(
             status
         },
     )
+}
+
+/// `fmi3GetFloat64` of a model with sized arrays: each value reference
+/// fills as many values as it stands for (`time` one).
+fn get_float64_arrays(inst: &mut Fmi3Instance, call: Call, vrs: &[u32], out: &mut [f64]) -> Status {
+    if let Err(status) = check_array_counts(inst, call, vrs, out.len()) {
+        return status;
+    }
+    let time = inst.time_value_reference;
+    if !vrs.contains(&time) {
+        return inst.inner.get_real_values(call.name(), vrs, out);
+    }
+    let mut status = Status::Ok;
+    let mut at = 0;
+    for &vr in vrs {
+        if vr == time {
+            out[at] = inst.inner.last_successful_time_s();
+            at += 1;
+            continue;
+        }
+        let n = inst.inner.values_named(&[vr]).unwrap_or(0);
+        status = status.worst(inst.inner.get_real_values(call.name(), &[vr], &mut out[at..at + n]));
+        if status >= Status::Error {
+            return status;
+        }
+        at += n;
+    }
+    status
 }
 
 /// `fmi3SetFloat64`: `time` is never set this way.
@@ -663,7 +729,7 @@ pub unsafe extern "C" fn fmi3SetFloat64(
             format!("{}(valueReferences, values = {shown:?})", call.name())
         },
         |inst| {
-            if let Err(status) = check_counts(inst, call, nvr, n_values) {
+            if let Err(status) = check_counts(inst, call, nvr, n_values, true) {
                 return status;
             }
             // SAFETY: arrays of the given lengths by the contract.
@@ -677,6 +743,12 @@ pub unsafe extern "C" fn fmi3SetFloat64(
                     "{}: time is the independent variable: fmi3EnterInitializationMode, fmi3DoStep and fmi3SetTime set it",
                     call.name()
                 ));
+            }
+            if inst.inner.has_sized_arrays() {
+                if let Err(status) = check_array_counts(inst, call, vrs, values.len()) {
+                    return status;
+                }
+                return inst.inner.set_real_values(call.name(), vrs, values);
             }
             inst.inner.set_real(call.name(), vrs, values)
         },
@@ -701,7 +773,7 @@ pub unsafe extern "C" fn fmi3GetBoolean(
         call,
         || format!("{}(nValueReferences={nvr})", call.name()),
         |inst| {
-            if let Err(status) = check_counts(inst, call, nvr, n_values) {
+            if let Err(status) = check_counts(inst, call, nvr, n_values, true) {
                 return status;
             }
             // SAFETY: arrays of the given lengths by the contract.
@@ -710,8 +782,16 @@ pub unsafe extern "C" fn fmi3GetBoolean(
             }) else {
                 return null(inst, call, "valueReferences or values");
             };
-            let mut read = vec![false; vrs.len()];
-            let status = inst.inner.get_boolean(call.name(), vrs, &mut read);
+            let arrays = inst.inner.has_sized_arrays();
+            if arrays && let Err(status) = check_array_counts(inst, call, vrs, out.len()) {
+                return status;
+            }
+            let mut read = vec![false; out.len()];
+            let status = if arrays {
+                inst.inner.get_boolean_values(call.name(), vrs, &mut read)
+            } else {
+                inst.inner.get_boolean(call.name(), vrs, &mut read)
+            };
             if status < Status::Error {
                 out.copy_from_slice(&read);
             }
@@ -738,7 +818,7 @@ pub unsafe extern "C" fn fmi3SetBoolean(
         call,
         || format!("{}(nValueReferences={nvr})", call.name()),
         |inst| {
-            if let Err(status) = check_counts(inst, call, nvr, n_values) {
+            if let Err(status) = check_counts(inst, call, nvr, n_values, false) {
                 return status;
             }
             // SAFETY: arrays of the given lengths by the contract.
@@ -770,7 +850,7 @@ pub unsafe extern "C" fn fmi3GetString(
         call,
         || format!("{}(nValueReferences={nvr})", call.name()),
         |inst| {
-            if let Err(status) = check_counts(inst, call, nvr, n_values) {
+            if let Err(status) = check_counts(inst, call, nvr, n_values, false) {
                 return status;
             }
             // SAFETY: arrays of the given lengths by the contract.
@@ -813,7 +893,7 @@ pub unsafe extern "C" fn fmi3SetString(
         call,
         || format!("{}(nValueReferences={nvr})", call.name()),
         |inst| {
-            if let Err(status) = check_counts(inst, call, nvr, n_values) {
+            if let Err(status) = check_counts(inst, call, nvr, n_values, false) {
                 return status;
             }
             // SAFETY: arrays of the given lengths by the contract.
@@ -903,7 +983,82 @@ no_such_type!(fmi3GetUInt16, fmi3SetUInt16, GetUInt16, SetUInt16, u16, "UInt16")
 no_such_type!(fmi3GetInt32, fmi3SetInt32, GetInt32, SetInt32, i32, "Int32");
 no_such_type!(fmi3GetUInt32, fmi3SetUInt32, GetUInt32, SetUInt32, u32, "UInt32");
 no_such_type!(fmi3GetInt64, fmi3SetInt64, GetInt64, SetInt64, i64, "Int64");
-no_such_type!(fmi3GetUInt64, fmi3SetUInt64, GetUInt64, SetUInt64, u64, "UInt64");
+
+/// `fmi3GetUInt64`: the structural parameters (a model without any has no
+/// UInt64 variables).
+///
+/// # Safety
+/// See the module documentation.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3GetUInt64(
+    instance: Fmi3InstanceHandle,
+    value_references: *const Fmi3ValueReference,
+    nvr: usize,
+    values: *mut u64,
+    n_values: usize,
+) -> Fmi3Status {
+    let call = Call::GetUInt64;
+    serve(
+        instance,
+        call,
+        || format!("{}(nValueReferences={nvr})", call.name()),
+        |inst| {
+            if let Err(status) = check_counts(inst, call, nvr, n_values, false) {
+                return status;
+            }
+            // SAFETY: arrays of the given lengths by the contract.
+            let (Some(vrs), Some(out)) = (unsafe { slice(value_references, nvr) }, unsafe {
+                slice_mut(values, n_values)
+            }) else {
+                return null(inst, call, "valueReferences or values");
+            };
+            if !inst.inner.has_sized_arrays() {
+                return no_variables_of(inst, call, "UInt64", vrs);
+            }
+            let mut read = vec![0; out.len()];
+            let status = inst.inner.get_uint64(call.name(), vrs, &mut read);
+            if status < Status::Error {
+                out.copy_from_slice(&read);
+            }
+            status
+        },
+    )
+}
+
+/// `fmi3SetUInt64`: the structural parameters, in Configuration Mode.
+///
+/// # Safety
+/// See the module documentation.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3SetUInt64(
+    instance: Fmi3InstanceHandle,
+    value_references: *const Fmi3ValueReference,
+    nvr: usize,
+    values: *const u64,
+    n_values: usize,
+) -> Fmi3Status {
+    let call = Call::SetUInt64;
+    serve(
+        instance,
+        call,
+        || format!("{}(nValueReferences={nvr})", call.name()),
+        |inst| {
+            if let Err(status) = check_counts(inst, call, nvr, n_values, false) {
+                return status;
+            }
+            // SAFETY: arrays of the given lengths by the contract.
+            let (Some(vrs), Some(values)) = (unsafe { slice(value_references, nvr) }, unsafe {
+                slice(values, n_values)
+            }) else {
+                return null(inst, call, "valueReferences or values");
+            };
+            if !inst.inner.has_sized_arrays() {
+                return no_variables_of(inst, call, "UInt64", vrs);
+            }
+            inst.inner.set_uint64(call.name(), vrs, values)
+        },
+    )
+}
 
 /// `fmi3GetBinary`: this FMU has no Binary variables.
 ///
@@ -1179,28 +1334,35 @@ pub unsafe extern "C" fn fmi3GetAdjointDerivative(
     )
 }
 
-/// `fmi3EnterConfigurationMode`: refused, there are no structural parameters.
+/// `fmi3EnterConfigurationMode`: from Instantiated, for a model with
+/// structural parameters (the ensemble's `N`); refused otherwise with the reason.
 ///
 /// # Safety
 /// See the module documentation.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi3EnterConfigurationMode(instance: Fmi3InstanceHandle) -> Fmi3Status {
-    not_provided(
+    let call = Call::EnterConfigurationMode;
+    serve(
         instance,
-        Call::EnterConfigurationMode,
-        "this FMU has no structural parameters",
+        call,
+        || call.name().to_owned(),
+        |inst| inst.inner.enter_configuration_mode(call.name()),
     )
 }
 
-/// `fmi3ExitConfigurationMode`: Configuration Mode is never entered, so the
-/// state table never allows it.
+/// `fmi3ExitConfigurationMode`: back to Instantiated.
 ///
 /// # Safety
 /// See the module documentation.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi3ExitConfigurationMode(instance: Fmi3InstanceHandle) -> Fmi3Status {
     let call = Call::ExitConfigurationMode;
-    serve(instance, call, || call.name().to_owned(), |_| Status::Error)
+    serve(
+        instance,
+        call,
+        || call.name().to_owned(),
+        |inst| inst.inner.exit_configuration_mode(call.name()),
+    )
 }
 
 /// `fmi3UpdateDiscreteStates`: no events, so nothing changes and no event

@@ -4,7 +4,7 @@
 //! and the `modelDescription.xml` writer.
 
 #[allow(unsafe_code)] // the C entry points: the master's pointers
-mod entry;
+pub mod entry;
 #[allow(unsafe_code)] // calls the host's logger callback
 mod logger;
 pub mod model_description;

@@ -2,9 +2,13 @@
 //! variable table as the FMI 2.0 one (serde + quick-xml), and its
 //! `instantiationToken`: the hash of the rendered file.
 //!
-//! Vectors stay structured scalars (`r[1]`, `r[2]`, `r[3]`, each a `Float64`
-//! with the value reference it has in FMI 2.0), not FMI 3.0 arrays; see
-//! the README ("Vectors in FMI 3.0") for why. FMI 3.0 requires exactly one
+//! Vectors of fixed length stay structured scalars (`r[1]`, `r[2]`, `r[3]`,
+//! each a `Float64` with the value reference it has in FMI 2.0), not FMI 3.0
+//! arrays; see the README ("Vectors in FMI 3.0") for why. A variable whose
+//! size is a structural parameter (the ensemble's `r[N,3]`) is an FMI 3.0
+//! array: one value reference, `<Dimension valueReference="N's"/>` and, for
+//! more than one column, `<Dimension start="3"/>`; its start value (one)
+//! holds for every element. FMI 3.0 requires exactly one
 //! independent variable: `time`, whose value reference follows the table's
 //! last scalar ([`time_value_reference`]). A variable's unit and display unit
 //! come from a `<Float64Type>` it names as its `declaredType` (the form the
@@ -14,7 +18,7 @@ use crate::fmi::core::GENERATION_DATE;
 use crate::fmi::core::hash::{GUID_PLACEHOLDER, stamp_guid};
 use crate::fmi::core::logging::CATEGORIES;
 use crate::fmi::core::unit_xml::{UnitDefinitions, unit_definitions};
-use crate::fmi::core::{Causality, Kind, Model, VariableTable};
+use crate::fmi::core::{Causality, Kind, Model, Variable, VariableTable};
 use serde::Serialize;
 use std::collections::BTreeSet;
 
@@ -246,6 +250,35 @@ struct StartXml {
     value: &'static str,
 }
 
+/// One `<Dimension>` of an array: fixed (`start`) or the value of a
+/// structural parameter (`valueReference`).
+#[derive(Serialize)]
+struct DimensionXml {
+    #[serde(rename = "@start", skip_serializing_if = "Option::is_none")]
+    start: Option<usize>,
+    #[serde(rename = "@valueReference", skip_serializing_if = "Option::is_none")]
+    value_reference: Option<u32>,
+}
+
+/// The `<Dimension>` elements of a variable: none for a scalar; for an array
+/// sized by a structural parameter its rows, then its columns if more than one.
+fn dimensions<M>(v: &Variable<M>) -> Vec<DimensionXml> {
+    let Some(d) = &v.dimension else {
+        return Vec::new();
+    };
+    let mut list = vec![DimensionXml {
+        start: None,
+        value_reference: Some(d.rows_value_reference),
+    }];
+    if d.columns > 1 {
+        list.push(DimensionXml {
+            start: Some(d.columns),
+            value_reference: None,
+        });
+    }
+    list
+}
+
 #[derive(Serialize)]
 enum VariableXml {
     Float64 {
@@ -263,12 +296,26 @@ enum VariableXml {
         /// For a state derivative: the value reference of its state.
         #[serde(rename = "@derivative", skip_serializing_if = "Option::is_none")]
         derivative: Option<u32>,
+        #[serde(rename = "Dimension", skip_serializing_if = "Vec::is_empty")]
+        dimensions: Vec<DimensionXml>,
     },
     Boolean {
         #[serde(flatten)]
         common: Common,
         #[serde(rename = "@start", skip_serializing_if = "Option::is_none")]
         start: Option<bool>,
+        #[serde(rename = "Dimension", skip_serializing_if = "Vec::is_empty")]
+        dimensions: Vec<DimensionXml>,
+    },
+    UInt64 {
+        #[serde(flatten)]
+        common: Common,
+        #[serde(rename = "@min")]
+        min: u64,
+        #[serde(rename = "@max")]
+        max: u64,
+        #[serde(rename = "@start")]
+        start: u64,
     },
     String {
         #[serde(flatten)]
@@ -329,11 +376,16 @@ fn model_variables<M>(table: &VariableTable<M>) -> Vec<VariableXml> {
         max: None,
         start: None,
         derivative: None,
+        dimensions: Vec::new(),
     };
     let scalars = table.scalars().iter().enumerate().map(|(vr, s)| {
         let v = &table.variables()[s.variable];
         let common = Common {
-            name: v.element_name(s.element),
+            name: if v.is_sized() {
+                v.name.clone()
+            } else {
+                v.element_name(s.element)
+            },
             value_reference: vr as u32,
             description: if v.is_array() {
                 format!("{}, component {}", v.description, s.element + 1)
@@ -352,8 +404,19 @@ fn model_variables<M>(table: &VariableTable<M>) -> Vec<VariableXml> {
                 max: attrs.max,
                 start: starts.get(s.element).copied(),
                 derivative: s.derivative_of,
+                dimensions: dimensions(v),
             },
-            Kind::Boolean { start, .. } => VariableXml::Boolean { common, start: *start },
+            Kind::Boolean { start, .. } => VariableXml::Boolean {
+                common,
+                start: *start,
+                dimensions: dimensions(v),
+            },
+            Kind::UInt64 { start, range, .. } => VariableXml::UInt64 {
+                common,
+                min: range.0,
+                max: range.1,
+                start: *start,
+            },
             Kind::String { start, .. } => VariableXml::String {
                 common,
                 start: start.map(|value| StartXml { value }),

@@ -7,9 +7,11 @@
 //! The states of the standard this FMU enters are Instantiated,
 //! Initialization Mode, Event Mode (model exchange), Step Mode
 //! (co-simulation), Continuous-Time Mode (model exchange) and Terminated.
-//! Configuration, Reconfiguration, Intermediate Update and Clock Activation
-//! Mode are never entered (no structural parameters, no intermediate
-//! update, no clocks, no scheduled execution). Two states of the core are
+//! Configuration Mode is entered (from Instantiated) by a model with
+//! structural parameters (`HexaAirshipEnsemble`'s `N`); Reconfiguration,
+//! Intermediate Update and Clock Activation Mode are never entered (no
+//! tunable structural parameters, no intermediate update, no clocks, no
+//! scheduled execution). Two states of the core are
 //! finer than the standard's:
 //! - [`ModelState::StepFailed`] is Step Mode after a discarded step that
 //!   asked to terminate: everything of Step Mode but stepping on
@@ -28,6 +30,7 @@ const fn bit(state: ModelState) -> u16 {
 }
 
 const INSTANTIATED: u16 = bit(ModelState::Instantiated);
+const CONFIGURATION: u16 = bit(ModelState::ConfigurationMode);
 const INITIALIZATION: u16 = bit(ModelState::InitializationMode);
 const EVENT: u16 = bit(ModelState::EventMode);
 const STEP: u16 = bit(ModelState::StepMode);
@@ -37,14 +40,16 @@ const TERMINATED: u16 = bit(ModelState::Terminated);
 const ERROR: u16 = bit(ModelState::Error);
 
 /// Super state "FMU State Setable": everything after instantiation.
-const ANY: u16 = INSTANTIATED | INITIALIZATION | EVENT | STEP | STEP_FAILED | CONTINUOUS_TIME | TERMINATED | ERROR;
+const ANY: u16 =
+    INSTANTIATED | CONFIGURATION | INITIALIZATION | EVENT | STEP | STEP_FAILED | CONTINUOUS_TIME | TERMINATED | ERROR;
 /// Where values may be read.
 const READABLE: u16 = ANY;
 /// Where floats may be written (in Continuous-Time Mode continuous inputs only,
 /// see [`crate::fmi::core::Session::settable`]).
-const WRITABLE_FLOAT: u16 = INSTANTIATED | INITIALIZATION | EVENT | STEP | STEP_FAILED | CONTINUOUS_TIME;
+const WRITABLE_FLOAT: u16 =
+    INSTANTIATED | CONFIGURATION | INITIALIZATION | EVENT | STEP | STEP_FAILED | CONTINUOUS_TIME;
 /// Where the other types may be written (none can be continuous).
-const WRITABLE: u16 = INSTANTIATED | INITIALIZATION | EVENT | STEP | STEP_FAILED;
+const WRITABLE: u16 = INSTANTIATED | CONFIGURATION | INITIALIZATION | EVENT | STEP | STEP_FAILED;
 /// Where partial derivatives may be asked for.
 const DERIVATIVES: u16 = INITIALIZATION | EVENT | STEP | STEP_FAILED | CONTINUOUS_TIME | TERMINATED | ERROR;
 /// Where model-exchange evaluations may be read.
@@ -320,7 +325,7 @@ impl Call {
             | Call::SetBinary => WRITABLE,
             Call::GetDirectionalDerivative | Call::GetAdjointDerivative => DERIVATIVES,
             Call::EnterConfigurationMode => INSTANTIATED | EVENT | STEP,
-            Call::ExitConfigurationMode => 0,
+            Call::ExitConfigurationMode => CONFIGURATION,
             Call::UpdateDiscreteStates | Call::EnterContinuousTimeMode | Call::EnterStepMode => EVENT,
             Call::CompletedIntegratorStep | Call::SetTime | Call::SetContinuousStates => CONTINUOUS_TIME,
             Call::GetContinuousStateDerivatives
@@ -448,5 +453,42 @@ mod tests {
             }
         }
         assert_eq!(pairs, 59 * 6);
+    }
+
+    /// FMI 3.0 section 2.3.4, Configuration Mode: leave it, get and set
+    /// (the core lets only structural parameters be set), and the calls of
+    /// the super state FMU State Setable; nothing that initializes, steps or
+    /// terminates.
+    #[test]
+    fn configuration_mode_allows_its_calls_only() {
+        let allowed: Vec<&str> = Call::ALL
+            .iter()
+            .filter(|c| c.allowed_in(ConfigurationMode))
+            .map(|c| c.name())
+            .collect();
+        for name in [
+            "fmi3ExitConfigurationMode",
+            "fmi3SetUInt64",
+            "fmi3GetFloat64",
+            "fmi3FreeInstance",
+            "fmi3Reset",
+        ] {
+            assert!(allowed.contains(&name), "{name}");
+        }
+        for name in [
+            "fmi3EnterConfigurationMode",
+            "fmi3EnterInitializationMode",
+            "fmi3ExitInitializationMode",
+            "fmi3DoStep",
+            "fmi3Terminate",
+            "fmi3EnterEventMode",
+            "fmi3GetDirectionalDerivative",
+        ] {
+            assert!(!allowed.contains(&name), "{name}");
+        }
+        assert!(Call::ExitConfigurationMode.allowed_in(ConfigurationMode));
+        for state in [Instantiated, InitializationMode, StepMode, Terminated] {
+            assert!(!Call::ExitConfigurationMode.allowed_in(state), "{state:?}");
+        }
     }
 }

@@ -7,9 +7,11 @@
 //! ([`for_each_bench_model`], the pass-through baseline) lives in the same
 //! binary so that it is served by the same entry points, and a master can
 //! instantiate it by its GUID ([`for_each_instantiable_model`]), but it is
-//! packaged only by `make bench-fmus`, into `target/fmu/bench/`.
+//! packaged only by `make bench-fmus`, into `target/fmu/bench/`. The
+//! FMI 3.0-only models ([`for_each_fmi3_only_model`], the ensemble) are
+//! found by `fmi3Instantiate*` only.
 
-use super::{ClosedLoopFmu, ControllerFmu, PassThroughFmu, PlantFmu};
+use super::{ClosedLoopFmu, ControllerFmu, EnsembleFmu, PassThroughFmu, PlantFmu};
 use crate::fmi::core::CoSimulation;
 
 /// Something done for each model type.
@@ -23,6 +25,20 @@ pub fn for_each_model(visitor: &mut impl Visitor) {
     visitor.visit::<PlantFmu>();
     visitor.visit::<ControllerFmu>();
     visitor.visit::<ClosedLoopFmu>();
+}
+
+/// Visits the product models that exist in FMI 3.0 only (arrays sized by a
+/// structural parameter, which FMI 2.0 cannot describe): the ensemble. They
+/// have a committed FMI 3.0 description and a `.fmu` in `target/fmu/fmi3/`.
+pub fn for_each_fmi3_only_model(visitor: &mut impl Visitor) {
+    visitor.visit::<EnsembleFmu>();
+}
+
+/// Visits every model `fmi3Instantiate*` can find by instantiation token:
+/// those of [`for_each_instantiable_model`] and the FMI 3.0-only ones.
+pub fn for_each_fmi3_instantiable_model(visitor: &mut impl Visitor) {
+    for_each_instantiable_model(visitor);
+    for_each_fmi3_only_model(visitor);
 }
 
 /// Visits the models built for benchmarks only: the pass-through baseline.

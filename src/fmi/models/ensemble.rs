@@ -1,0 +1,474 @@
+//! `HexaAirshipEnsemble`: N `HexaAirship` closed loops at N ambients `(T, p)`
+//! in one FMI 3.0 co-simulation FMU, flown in lockstep by
+//! [`crate::sim::Ensemble`] (SIMD lanes, threads). The parameters other than
+//! the ambient, the mission and the clock are shared; each vehicle's outputs
+//! are those of a `HexaAirship` at its `(T, p)`, bit for bit (docs/model.md
+//! sections 2 and 7).
+//!
+//! The arrays are FMI 3.0 arrays whose row count is the structural
+//! parameter `N` (set in Configuration Mode): `T_amb[N]`, `p_amb[N]`
+//! (tunable parameters), `r[N,3]`, `v[N,3]`, `phi[N]`, `theta[N]`, `psi[N]`,
+//! `F_cmd[N]`, `T_cmd[N,3]`, `F_b[N]` and `diverged[N]` (outputs). The
+//! outputs have `N` rows from `fmi3EnterInitializationMode` on (before it,
+//! as many as the ensemble last built).
+//!
+//! A vehicle whose state stops being finite, or leaves the physical range
+//! of `HexaAirship` ([`check_state`]), stops: it keeps its last good state
+//! and command, `diverged[i]` turns true, and the step returns a Warning
+//! naming it; the others fly on, their bits unchanged.
+
+use super::blocks::{
+    MissionLegs, PRESSURE_RANGE_PA, TEMPERATURE_RANGE_K, check_integration_step, check_restored_state, check_state,
+    controller_parameters, integration_step_parameter, mission_legs_parameter, mission_parameters, vehicle_parameters,
+};
+use crate::control::Mission;
+use crate::fmi::core::{
+    CoSimulation, DefaultExperiment, Model, Outcome, RealAttrs, StepError, TableBuilder, Variability, VariableTable,
+};
+use crate::params::Ambient;
+use crate::physics::PlantState;
+use crate::sim::{ClosedLoopConfig, Ensemble, EnsembleDynamics, VehicleStatus};
+use serde::{Deserialize, Serialize};
+
+/// Declared range of `N`, the number of vehicles.
+pub const VEHICLE_COUNT_RANGE: (u64, u64) = (1, 100_000);
+/// Start value of `N`: one lane group.
+pub const VEHICLE_COUNT_START: u64 = 8;
+/// Declared range of the controller period `Ts`, s (as `HexaAirship`'s).
+const CONTROLLER_PERIOD_RANGE_S: (f64, f64) = (1e-5, 0.1);
+
+/// The ensemble FMU's data. Its saved form ([`Saved`]) holds the parameters
+/// and the ensemble's [`EnsembleDynamics`]; the ensemble is rebuilt from them.
+#[derive(Clone, Serialize, Deserialize)]
+#[serde(into = "Saved", try_from = "Saved")]
+pub struct EnsembleFmu {
+    config: ClosedLoopConfig,
+    legs: MissionLegs,
+    /// One per vehicle: `N` of them.
+    ambients: Vec<Ambient>,
+    running: Ensemble,
+}
+
+/// What a saved FMU state holds.
+#[derive(Serialize, Deserialize)]
+struct Saved {
+    config: ClosedLoopConfig,
+    legs: MissionLegs,
+    ambients: Vec<Ambient>,
+    start_time_s: f64,
+    dynamics: EnsembleDynamics,
+}
+
+impl From<EnsembleFmu> for Saved {
+    fn from(m: EnsembleFmu) -> Self {
+        Self {
+            start_time_s: m.running.start_time_s(),
+            dynamics: m.running.dynamics(),
+            config: m.config,
+            legs: m.legs,
+            ambients: m.ambients,
+        }
+    }
+}
+
+impl TryFrom<Saved> for EnsembleFmu {
+    type Error = String;
+    /// The ensemble of the saved parameters, with the saved dynamics; the
+    /// session checks every value against its range and then calls
+    /// [`Model::revalidate`], which rebuilds it again from checked values.
+    fn try_from(saved: Saved) -> Result<Self, String> {
+        let n = saved.ambients.len() as u64;
+        if !(VEHICLE_COUNT_RANGE.0..=VEHICLE_COUNT_RANGE.1).contains(&n) {
+            return Err(format!("the saved state has {n} vehicles"));
+        }
+        let mut running =
+            Ensemble::new_at(&saved.config, &saved.ambients, saved.start_time_s).map_err(|e| e.to_string())?;
+        running.adopt(&saved.dynamics)?;
+        Ok(Self {
+            config: saved.config,
+            legs: saved.legs,
+            ambients: saved.ambients,
+            running,
+        })
+    }
+}
+
+impl EnsembleFmu {
+    /// The ensemble flying now (for tests and tools).
+    pub fn ensemble(&self) -> &Ensemble {
+        &self.running
+    }
+    /// Vehicle `i`'s state, if there is such a vehicle.
+    fn state(&self, vehicle: usize) -> Option<PlantState> {
+        (vehicle < self.running.len()).then(|| self.running.state(vehicle))
+    }
+    /// A row of an output: `f` of vehicle `i`'s state (NaN for no such vehicle,
+    /// which the row count of the outputs never asks for).
+    fn of_state(&self, vehicle: usize, f: impl Fn(&PlantState) -> f64) -> f64 {
+        self.state(vehicle).as_ref().map_or(f64::NAN, f)
+    }
+    fn rebuild(&mut self, start_time_s: f64) -> Result<Ensemble, String> {
+        check_integration_step(self.config.integration_step_s, &self.config.vehicle)?;
+        // The controller's design model is the plant's Table 1 (as in HexaAirship).
+        self.config.controller.design_vehicle = self.config.vehicle.clone();
+        self.config.mission.legs = self.legs.legs.clone();
+        let mut running = Ensemble::new_at(&self.config, &self.ambients, start_time_s).map_err(|e| e.to_string())?;
+        running.set_threads(self.running.threads());
+        Ok(running)
+    }
+}
+
+/// Declares the ensemble's variables (value references in this order).
+fn declare(b: &mut TableBuilder<EnsembleFmu>) {
+    let n = b.structural_parameter(
+        "N",
+        VEHICLE_COUNT_START,
+        VEHICLE_COUNT_RANGE,
+        "Number of vehicles N: the rows of every array (set in Configuration Mode)",
+        |m| m.ambients.len() as u64,
+        |m, n| m.ambients.resize(n as usize, Ambient::NOMINAL),
+    );
+    let rows = |m: &EnsembleFmu| m.running.len();
+    let angle = |min: f64, max: f64| RealAttrs::unit("rad").display("deg").min(min).max(max);
+    let pi = std::f64::consts::PI;
+    b.sized_output(
+        "r",
+        (n, 3),
+        rows,
+        RealAttrs::unit("m"),
+        "Position of B in S_G (z up) of each vehicle, row i = vehicle i",
+        |m, k| m.of_state(k / 3, |s| s.position()[k % 3]),
+    );
+    b.sized_output(
+        "v",
+        (n, 3),
+        rows,
+        RealAttrs::unit("m/s"),
+        "Velocity of B in S_G of each vehicle",
+        |m, k| m.of_state(k / 3, |s| s.velocity()[k % 3]),
+    );
+    b.sized_output(
+        "phi",
+        (n, 1),
+        rows,
+        angle(-pi, pi),
+        "Roll angle phi of each vehicle, 1-2-3 Euler sequence",
+        |m, i| m.of_state(i, |s| s.euler().phi),
+    );
+    b.sized_output(
+        "theta",
+        (n, 1),
+        rows,
+        angle(-pi / 2.0, pi / 2.0),
+        "Pitch angle theta of each vehicle, 1-2-3 Euler sequence",
+        |m, i| m.of_state(i, |s| s.euler().theta),
+    );
+    b.sized_output(
+        "psi",
+        (n, 1),
+        rows,
+        angle(-pi, pi),
+        "Yaw angle psi of each vehicle, 1-2-3 Euler sequence",
+        |m, i| m.of_state(i, |s| s.euler().psi),
+    );
+    b.sized_output(
+        "F_cmd",
+        (n, 1),
+        rows,
+        RealAttrs::unit("N").min(0.0),
+        "Force magnitude command |Fbar_G| (32) of each vehicle",
+        |m, i| {
+            (i < m.running.len())
+                .then(|| m.running.held_output(i).force_magnitude_cmd_n)
+                .unwrap_or(f64::NAN)
+        },
+    );
+    b.sized_output(
+        "T_cmd",
+        (n, 3),
+        rows,
+        RealAttrs::unit("N.m"),
+        "Torque command Tbar_c in S_B (37) of each vehicle",
+        |m, k| {
+            (k / 3 < m.running.len())
+                .then(|| m.running.held_output(k / 3).torque_cmd_b_n_m[k % 3])
+                .unwrap_or(f64::NAN)
+        },
+    );
+    b.sized_output(
+        "F_b",
+        (n, 1),
+        rows,
+        RealAttrs::unit("N").min(0.0),
+        "Aerostatic lift V g rho_air (7) of each vehicle",
+        |m, i| (i < m.running.len()).then(|| m.running.lift_n(i)).unwrap_or(f64::NAN),
+    );
+    b.sized_boolean_output(
+        "diverged",
+        n,
+        rows,
+        "True once the vehicle stopped: its state stopped being finite or left the physical range; it keeps its last good state",
+        |m, i| i < m.running.len() && m.running.status(i) != VehicleStatus::Flying,
+    );
+    let ambient_rows = |m: &EnsembleFmu| m.ambients.len();
+    b.sized_parameter(
+        "T_amb",
+        n,
+        ambient_rows,
+        (Ambient::NOMINAL.temperature_k, Variability::Tunable),
+        RealAttrs::unit("K")
+            .display("degC")
+            .min(TEMPERATURE_RANGE_K.0)
+            .max(TEMPERATURE_RANGE_K.1),
+        "Ambient temperature T of each vehicle's air and helium (56); tunable, effective from the next step",
+        (
+            |m: &EnsembleFmu, i| m.ambients.get(i).map_or(f64::NAN, |a| a.temperature_k),
+            |m: &mut EnsembleFmu, i, x| {
+                if let Some(a) = m.ambients.get_mut(i) {
+                    a.temperature_k = x;
+                }
+            },
+        ),
+    );
+    b.sized_parameter(
+        "p_amb",
+        n,
+        ambient_rows,
+        (Ambient::NOMINAL.pressure_pa, Variability::Tunable),
+        RealAttrs::unit("Pa")
+            .display("atm")
+            .min(PRESSURE_RANGE_PA.0)
+            .max(PRESSURE_RANGE_PA.1),
+        "Ambient pressure p of each vehicle's air and helium (56); tunable, effective from the next step",
+        (
+            |m: &EnsembleFmu, i| m.ambients.get(i).map_or(f64::NAN, |a| a.pressure_pa),
+            |m: &mut EnsembleFmu, i, x| {
+                if let Some(a) = m.ambients.get_mut(i) {
+                    a.pressure_pa = x;
+                }
+            },
+        ),
+    );
+    vehicle_parameters(b, (|m| &m.config.vehicle, |m| &mut m.config.vehicle));
+    controller_parameters(b, (|m| &m.config.controller, |m| &mut m.config.controller));
+    mission_parameters(b, (|m| &m.config.mission, |m| &mut m.config.mission));
+    mission_legs_parameter(b, (|m| &m.legs, |m| &mut m.legs));
+    integration_step_parameter(
+        b,
+        (|m| &m.config.integration_step_s, |m| &mut m.config.integration_step_s),
+    );
+    b.parameter(
+        "Ts",
+        &[1e-3],
+        Variability::Fixed,
+        RealAttrs::unit("s")
+            .display("ms")
+            .min(CONTROLLER_PERIOD_RANGE_S.0)
+            .max(CONTROLLER_PERIOD_RANGE_S.1),
+        "Controller sample period Ts, on its own grid whatever the communication step; the sampled loop is stable only below about 9 ms (docs/model.md section 7)",
+        |m, _| m.config.controller_period_s,
+        |m, _, x| m.config.controller_period_s = x,
+    );
+}
+
+impl Model for EnsembleFmu {
+    const IDENTIFIER: &'static str = "HexaAirshipEnsemble";
+    const DESCRIPTION: &'static str = "N hexa-rotor airships with their flight controllers on one waypoint mission, each at its own ambient temperature and pressure (dos Santos & Cunha Jr. 2019), closed loop, flown in lockstep";
+
+    fn build_table() -> Result<VariableTable<Self>, String> {
+        let mut b = TableBuilder::<Self>::default();
+        declare(&mut b);
+        b.build()
+    }
+
+    fn default_experiment() -> DefaultExperiment {
+        DefaultExperiment {
+            start_time_s: 0.0,
+            stop_time_s: Mission::default().duration_s(),
+            step_size_s: 0.01,
+        }
+    }
+
+    fn new() -> Result<Self, String> {
+        let config = ClosedLoopConfig::default();
+        let ambients = vec![Ambient::NOMINAL; VEHICLE_COUNT_START as usize];
+        let running = Ensemble::new(&config, &ambients).map_err(|e| e.to_string())?;
+        Ok(Self {
+            config,
+            legs: MissionLegs::default(),
+            ambients,
+            running,
+        })
+    }
+
+    fn initialize(&mut self, start_time_s: f64) -> Result<(), String> {
+        self.running = self.rebuild(start_time_s)?;
+        Ok(())
+    }
+
+    fn revalidate(&mut self) -> Result<(), String> {
+        self.legs = MissionLegs::parse(&self.legs.text)?;
+        let mut fresh = self.rebuild(self.running.start_time_s())?;
+        fresh.adopt(&self.running.dynamics())?;
+        let omega_max = self.config.vehicle.omega_max_rad_s;
+        for i in 0..fresh.len() {
+            check_restored_state(&fresh.state(i), &self.config.vehicle).map_err(|e| format!("vehicle {i}: {e}"))?;
+            let commands = fresh.held_output(i).rotor_speed_cmd_rad_s;
+            if commands.iter().any(|w| !(0.0..=omega_max).contains(w)) {
+                return Err(format!(
+                    "vehicle {i}: a saved rotor command is outside [0, {omega_max}] rad/s"
+                ));
+            }
+        }
+        self.running = fresh;
+        Ok(())
+    }
+
+    fn apply_tunables(&mut self) -> Result<(), String> {
+        // New ambients: the ensemble rebuilt at them, every vehicle where it was.
+        let mut fresh = self.rebuild(self.running.start_time_s())?;
+        fresh.adopt(&self.running.dynamics())?;
+        self.running = fresh;
+        Ok(())
+    }
+
+    fn documentation_html() -> &'static str {
+        "<p>N copies of HexaAirship (plant, controller sampled every Ts, mission) flown in lockstep, one per SIMD lane (8 per lane group, the groups spread over threads), \
+         each at its own ambient T_amb[i], p_amb[i]; every other parameter and the mission are shared. Set N in Configuration Mode \
+         (fmi3EnterConfigurationMode, fmi3SetUInt64, fmi3ExitConfigurationMode), then the arrays with nValues = N (or 3 N for r, v, T_cmd, row-major). \
+         Each vehicle's outputs equal those of HexaAirship at its ambient, bit for bit. A vehicle that diverges stops with its last good state, \
+         diverged[i] turns true and the step returns a warning; the others fly on.</p>"
+    }
+}
+
+impl CoSimulation for EnsembleFmu {
+    fn substeps_for(&self, dt_s: f64) -> f64 {
+        // HexaAirship's count for one vehicle, times the lane groups.
+        let period = self.config.controller_period_s;
+        let per_sample = (period / self.config.integration_step_s).ceil();
+        let groups = self.running.len().div_ceil(crate::sim::LANES) as f64;
+        ((dt_s / period).ceil() + 1.0) * per_sample * groups
+    }
+
+    fn do_step(&mut self, t_s: f64, dt_s: f64) -> Result<Outcome, StepError> {
+        let before = self.running.dynamics();
+        self.running
+            .advance_to(t_s + dt_s)
+            .map_err(|e| StepError::Failed(e.to_string()))?;
+        let mut stopped = Vec::new();
+        for (i, kept) in before.vehicles.iter().enumerate() {
+            if kept.diverged_at_s.is_some() {
+                continue;
+            }
+            match self.running.status(i) {
+                VehicleStatus::Diverged { time_s } => {
+                    stopped.push(format!(
+                        "vehicle {i}: the state stopped being finite after t = {time_s} s"
+                    ));
+                }
+                VehicleStatus::Flying => {
+                    if let Err(why) = check_state(&self.running.state(i)) {
+                        self.running.stop_vehicle(i, kept, t_s);
+                        stopped.push(format!("vehicle {i}: {why}; it keeps its state of t = {t_s} s"));
+                    }
+                }
+            }
+        }
+        if stopped.is_empty() {
+            Ok(Outcome::Ok)
+        } else {
+            Ok(Outcome::Warning(format!(
+                "{} (vehicles counted from 0; diverged[i] is now true; the others fly on)",
+                stopped.join("; ")
+            )))
+        }
+    }
+}
+
+#[cfg(test)]
+#[allow(clippy::unwrap_used)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_table_declares_sized_arrays_with_one_value_reference_each() {
+        let table = EnsembleFmu::build_table().unwrap();
+        let n = table.value_reference("N").unwrap();
+        for name in ["r", "v", "T_cmd"] {
+            let v = table.variable(name).unwrap();
+            let d = v.dimension.as_ref().unwrap();
+            assert_eq!((d.rows_value_reference, d.columns, v.len), (n, 3, 1), "{name}");
+        }
+        for name in ["phi", "theta", "psi", "F_cmd", "F_b", "diverged", "T_amb", "p_amb"] {
+            let d = table.variable(name).unwrap().dimension.as_ref().unwrap();
+            assert_eq!((d.rows_value_reference, d.columns), (n, 1), "{name}");
+        }
+        let model = EnsembleFmu::new().unwrap();
+        let r = table.variable("r").unwrap();
+        assert_eq!(r.values_per_reference(&model), 3 * VEHICLE_COUNT_START as usize);
+        // The shared parameters are HexaAirship's, as structured scalars.
+        assert!(table.value_reference("J[3]").is_some() && table.value_reference("mission").is_some());
+        assert!(table.variable("F_dist").is_none(), "no disturbance inputs");
+    }
+
+    /// Within the declared ranges no (T, p) makes one vehicle diverge while
+    /// the others fly, so the divergence is forced: vehicle 1's velocity is
+    /// set past the physical range, vehicle 2's state to NaN.
+    #[test]
+    fn a_vehicle_forced_to_diverge_stops_alone_and_the_others_keep_their_bits() {
+        let mut forced = EnsembleFmu::new().unwrap();
+        forced.ambients = vec![
+            Ambient::NOMINAL,
+            Ambient {
+                temperature_k: 313.15,
+                pressure_pa: 78_418.0,
+            },
+            Ambient {
+                temperature_k: 263.15,
+                pressure_pa: 105_000.0,
+            },
+            Ambient::NOMINAL,
+        ];
+        forced.initialize(0.0).unwrap();
+        assert_eq!(forced.do_step(0.0, 0.01).unwrap(), Outcome::Ok);
+        let mut free = forced.clone();
+        let mut fast = forced.running.state(1);
+        fast.vector[3] = 2e4;
+        forced.running.set_state(1, &fast);
+        let mut broken = forced.running.state(2);
+        broken.vector[0] = f64::NAN;
+        forced.running.set_state(2, &broken);
+
+        let Outcome::Warning(message) = forced.do_step(0.01, 0.01).unwrap() else {
+            panic!("no warning");
+        };
+        assert!(message.contains("vehicle 1: the state diverged"), "{message}");
+        assert!(
+            message.contains("vehicle 2: the state stopped being finite"),
+            "{message}"
+        );
+        assert!(
+            !message.contains("vehicle 0") && !message.contains("vehicle 3"),
+            "{message}"
+        );
+        assert_eq!(forced.running.status(1), VehicleStatus::Diverged { time_s: 0.01 });
+        assert_eq!(
+            forced.running.state(1).vector,
+            fast.vector,
+            "kept its state of the step's start"
+        );
+        assert!(matches!(forced.running.status(2), VehicleStatus::Diverged { .. }));
+        assert_eq!(free.do_step(0.01, 0.01).unwrap(), Outcome::Ok);
+        for step in 2..4 {
+            for i in [0, 3] {
+                let (a, b) = (forced.running.state(i).vector, free.running.state(i).vector);
+                assert_eq!(a.map(f64::to_bits), b.map(f64::to_bits), "vehicle {i}, step {step}");
+                assert_eq!(forced.running.status(i), VehicleStatus::Flying);
+            }
+            let t = f64::from(step) * 0.01;
+            assert_eq!(forced.do_step(t, 0.01).unwrap(), Outcome::Ok, "warned once only");
+            assert_eq!(free.do_step(t, 0.01).unwrap(), Outcome::Ok);
+            assert_eq!(forced.running.state(1).vector, fast.vector, "stopped");
+        }
+    }
+}

@@ -1,0 +1,220 @@
+//! `HexaAirshipEnsemble` through the version-neutral session, as the FMI 3.0
+//! binding drives it: `N` set in Configuration Mode only and within its
+//! range, arrays of `N` rows read and set whole (a bad element refuses the
+//! whole call), each vehicle equal to a `HexaAirship` session at its ambient
+//! bit for bit, and a saved state that survives its byte form.
+
+use hexa_airship::fmi::core::{LogSink, Logger, Model, ModelState, Session, Status};
+use hexa_airship::fmi::{ClosedLoopFmu, EnsembleFmu};
+use std::sync::{Arc, Mutex};
+
+type Messages = Arc<Mutex<Vec<String>>>;
+
+fn session<M: Model>() -> (Session<M>, Messages) {
+    let messages = Messages::default();
+    let seen = Arc::clone(&messages);
+    let sink: LogSink = Box::new(move |_, _, m| seen.lock().unwrap().push(m.to_owned()));
+    let table = Arc::new(M::build_table().unwrap());
+    let session = Session::<M>::new(table, Logger::new(Some(sink))).unwrap_or_else(|(_, m)| panic!("{m}"));
+    (session, messages)
+}
+
+fn vr<M: Model>(s: &Session<M>, name: &str) -> u32 {
+    s.table().value_reference(name).unwrap()
+}
+
+fn said(messages: &Messages, words: &str) -> bool {
+    messages.lock().unwrap().iter().any(|m| m.contains(words))
+}
+
+/// Three (T, p) pairs inside the declared ranges: cold dense, nominal, hot thin.
+const AMBIENTS: [(f64, f64); 3] = [(263.15, 105_000.0), (293.15, 101_325.0), (313.15, 78_418.0)];
+
+/// An ensemble session with `N = AMBIENTS.len()` at those ambients, initialized.
+fn ensemble() -> (Session<EnsembleFmu>, Messages) {
+    let (mut s, messages) = session::<EnsembleFmu>();
+    let n = vr(&s, "N");
+    assert_eq!(s.enter_configuration_mode("enter"), Status::Ok);
+    assert_eq!(s.set_uint64("set", &[n], &[AMBIENTS.len() as u64]), Status::Ok);
+    assert_eq!(s.exit_configuration_mode("exit"), Status::Ok);
+    let (t, p) = (vr(&s, "T_amb"), vr(&s, "p_amb"));
+    let values: Vec<f64> = AMBIENTS
+        .iter()
+        .map(|a| a.0)
+        .chain(AMBIENTS.iter().map(|a| a.1))
+        .collect();
+    assert_eq!(s.values_named(&[t, p]), Ok(2 * AMBIENTS.len()));
+    assert_eq!(s.set_real_values("set", &[t, p], &values), Status::Ok);
+    assert_eq!(s.setup_experiment("setup", 0.0, Some(1.0)), Status::Ok);
+    assert_eq!(s.enter_initialization_mode("init"), Status::Ok);
+    assert_eq!(s.exit_initialization_mode("exit", ModelState::StepMode), Status::Ok);
+    (s, messages)
+}
+
+#[test]
+fn n_is_set_in_configuration_mode_only_and_within_its_range() {
+    let (mut s, messages) = session::<EnsembleFmu>();
+    let n = vr(&s, "N");
+    assert_eq!(s.set_uint64("set", &[n], &[3]), Status::Error);
+    assert!(said(&messages, "set in configuration mode"));
+
+    let (mut s, messages) = session::<EnsembleFmu>();
+    assert_eq!(s.enter_configuration_mode("enter"), Status::Ok);
+    assert_eq!(s.set_uint64("set", &[n], &[0]), Status::Error);
+    assert!(said(
+        &messages,
+        "N = 0 rejected: outside its declared range [1, 100000]"
+    ));
+    let (mut s, _) = session::<EnsembleFmu>();
+    assert_eq!(s.enter_configuration_mode("enter"), Status::Ok);
+    assert_eq!(s.set_uint64("set", &[n], &[100_001]), Status::Error);
+
+    let (mut s, _) = session::<EnsembleFmu>();
+    let (t, r) = (vr(&s, "T_amb"), vr(&s, "r"));
+    assert_eq!(s.values_named(&[t]), Ok(8), "the start value of N");
+    assert_eq!(s.enter_configuration_mode("enter"), Status::Ok);
+    assert_eq!(s.set_uint64("set", &[n], &[5]), Status::Ok);
+    let mut got = [0];
+    assert_eq!(s.get_uint64("get", &[n], &mut got), Status::Ok);
+    assert_eq!(got, [5]);
+    assert_eq!(s.exit_configuration_mode("exit"), Status::Ok);
+    assert_eq!(s.values_named(&[t, n]), Ok(5 + 1));
+    assert_eq!(s.enter_initialization_mode("init"), Status::Ok);
+    assert_eq!(s.values_named(&[r]), Ok(5 * 3), "r[N,3] once initialized");
+    // Initialized: N is fixed, and Configuration Mode is not entered again.
+    assert_eq!(s.set_uint64("set", &[n], &[6]), Status::Error);
+}
+
+#[test]
+fn configuration_mode_is_entered_from_instantiated_only_and_sets_nothing_else() {
+    let (mut s, messages) = ensemble();
+    assert_eq!(s.enter_configuration_mode("enter"), Status::Error);
+    assert!(said(&messages, "from the instantiated state only"));
+    let (mut s, messages) = session::<EnsembleFmu>();
+    assert_eq!(s.enter_configuration_mode("enter"), Status::Ok);
+    let t = vr(&s, "T_amb");
+    assert_eq!(s.set_real_values("set", &[t], &[300.0; 8]), Status::Error);
+    assert!(said(&messages, "cannot be set in configuration mode"));
+    let (mut s, messages) = session::<ClosedLoopFmu>();
+    assert_eq!(s.enter_configuration_mode("enter"), Status::Error);
+    assert!(said(&messages, "no structural parameters"));
+}
+
+#[test]
+fn one_bad_element_refuses_the_whole_array() {
+    let (mut s, messages) = session::<EnsembleFmu>();
+    let t = vr(&s, "T_amb");
+    let mut values = [300.0; 8];
+    values[5] = 400.0;
+    assert_eq!(s.set_real_values("set", &[t], &values), Status::Error);
+    assert!(
+        said(&messages, "T_amb[6] = 400 rejected"),
+        "{:?}",
+        messages.lock().unwrap()
+    );
+    let mut read = [0.0; 8];
+    assert_eq!(s.get_real_values("get", &[t], &mut read), Status::Ok);
+    assert_eq!(read, [293.15; 8], "nothing was written");
+    let (mut s, _) = session::<EnsembleFmu>();
+    values[5] = f64::NAN;
+    assert_eq!(s.set_real_values("set", &[t], &values), Status::Error);
+}
+
+/// Reads a variable's every value.
+fn all<M: Model>(s: &mut Session<M>, name: &str) -> Vec<f64> {
+    let v = vr(s, name);
+    let mut values = vec![0.0; s.values_named(&[v]).unwrap()];
+    assert_eq!(s.get_real_values("get", &[v], &mut values), Status::Ok, "{name}");
+    values
+}
+
+/// The outputs the ensemble has per vehicle, by HexaAirship's scalar names.
+const PER_VEHICLE: [(&str, &[&str]); 8] = [
+    ("r", &["r[1]", "r[2]", "r[3]"]),
+    ("v", &["v[1]", "v[2]", "v[3]"]),
+    ("phi", &["phi"]),
+    ("theta", &["theta"]),
+    ("psi", &["psi"]),
+    ("F_cmd", &["F_cmd"]),
+    ("T_cmd", &["T_cmd[1]", "T_cmd[2]", "T_cmd[3]"]),
+    ("F_b", &["F_b"]),
+];
+
+#[test]
+fn every_vehicle_equals_a_hexa_airship_at_its_ambient_bit_for_bit() {
+    let (mut e, _) = ensemble();
+    let mut singles: Vec<Session<ClosedLoopFmu>> = AMBIENTS
+        .iter()
+        .map(|&(t, p)| {
+            let (mut s, _) = session::<ClosedLoopFmu>();
+            let (tv, pv) = (vr(&s, "T_amb"), vr(&s, "p_amb"));
+            assert_eq!(s.set_real("set", &[tv, pv], &[t, p]), Status::Ok);
+            assert_eq!(s.setup_experiment("setup", 0.0, Some(1.0)), Status::Ok);
+            assert_eq!(s.enter_initialization_mode("init"), Status::Ok);
+            assert_eq!(s.exit_initialization_mode("exit", ModelState::StepMode), Status::Ok);
+            s
+        })
+        .collect();
+    let dt = 0.02;
+    let mut compared = 0;
+    for k in 0..=15 {
+        if k > 0 {
+            let t = f64::from(k - 1) * dt;
+            assert_eq!(e.do_step("step", t, dt), Status::Ok);
+            for s in &mut singles {
+                assert_eq!(s.do_step("step", t, dt), Status::Ok);
+            }
+        }
+        for (array, names) in PER_VEHICLE {
+            let values = all(&mut e, array);
+            assert_eq!(values.len(), names.len() * AMBIENTS.len());
+            for (i, single) in singles.iter_mut().enumerate() {
+                let refs: Vec<u32> = names.iter().map(|n| vr(single, n)).collect();
+                let mut expected = vec![0.0; refs.len()];
+                assert_eq!(single.get_real("get", &refs, &mut expected), Status::Ok);
+                let row = &values[i * names.len()..(i + 1) * names.len()];
+                let bits = |x: &[f64]| x.iter().map(|v| v.to_bits()).collect::<Vec<_>>();
+                assert_eq!(bits(row), bits(&expected), "{array} of vehicle {i} after step {k}");
+                compared += 1;
+            }
+        }
+    }
+    assert_eq!(compared, 16 * 8 * 3);
+    // The vehicles did fly apart: the ambients matter.
+    let z = all(&mut e, "r");
+    assert!(z[2] != z[5] && z[5] != z[8], "{z:?}");
+    let mut diverged = vec![true; 3];
+    let d = vr(&e, "diverged");
+    assert_eq!(e.get_boolean_values("get", &[d], &mut diverged), Status::Ok);
+    assert_eq!(diverged, [false; 3]);
+}
+
+#[test]
+fn a_saved_state_survives_its_byte_form_and_a_corrupt_one_is_refused() {
+    let (mut e, _) = ensemble();
+    for k in 0..3 {
+        assert_eq!(e.do_step("step", f64::from(k) * 0.01, 0.01), Status::Ok);
+    }
+    let bytes = e.serialize(&e.snapshot()).unwrap();
+    assert_eq!(e.do_step("step", 0.03, 0.01), Status::Ok);
+    let expected = all(&mut e, "r");
+
+    let (mut restored, _) = session::<EnsembleFmu>();
+    let snapshot = restored.deserialize(&bytes).unwrap();
+    restored.restore(&snapshot);
+    assert_eq!(restored.state(), ModelState::StepMode);
+    assert_eq!(all(&mut restored, "T_amb"), AMBIENTS.map(|a| a.0));
+    assert_eq!(restored.do_step("step", 0.03, 0.01), Status::Ok);
+    let r = all(&mut restored, "r");
+    assert_eq!(
+        r.iter().map(|x| x.to_bits()).collect::<Vec<_>>(),
+        expected.iter().map(|x| x.to_bits()).collect::<Vec<_>>()
+    );
+    // An ambient outside its range in the bytes is refused by name.
+    let text = String::from_utf8_lossy(&bytes).into_owned();
+    assert!(text.contains("78418"), "the saved ambient is in the JSON body");
+    let mut corrupt = bytes.clone();
+    let at = text.find("78418").unwrap();
+    corrupt[at] = b'9'; // 98418 Pa: in range; the checksum must catch it
+    assert!(restored.deserialize(&corrupt).is_err());
+}
