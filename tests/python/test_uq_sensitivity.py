@@ -32,9 +32,11 @@ def formula_indices() -> dict[str, float]:
 def test_sobol_indices_of_the_final_altitude_error_match_the_static_formula(dask_client: Any, tmp_path: Path) -> None:
     expected = formula_indices()
     assert abs(expected["T_amb"] - 0.223) < 0.01 and abs(expected["p_amb"] - 0.776) < 0.01
+    # The ensemble FMU on the two Dask workers: two chunks of 64 vehicles, one Dask task each
+    # (its records equal the closed-loop mode's: test_uq_study.py).
     table = run_sensitivity(
         tmp_path / "sensitivity",
-        RunSettings("closed-loop", STUDY),
+        RunSettings("ensemble", STUDY),
         lambda: nullcontext(dask_client),
         box=Box(),
         base=32,
