@@ -31,7 +31,7 @@ from hexa_uq.flight import DIVERGED, FAILED, OK, Ambient, RunSettings, Sample, T
 from hexa_uq.sampling import Box
 from hexa_uq.sensitivity import problem
 from hexa_uq.signals import STUDY
-from hexa_uq.study import chunk_size
+from hexa_uq.study import check_memory, chunk_size
 
 
 def samples(n: int) -> list[Sample]:
@@ -188,3 +188,16 @@ def test_a_step_that_discards_or_fails_fails_the_whole_chunk() -> None:
             record(SteppedFake(3, 0, at_step=2, status=status), layout, Timing(stop_s=0.1), 3)  # type: ignore[arg-type]
         assert failure.value.status == kind
         assert "t = 0.01 s" in str(failure.value) and "vehicle 0: state not finite" in str(failure.value)
+
+
+def test_a_study_whose_histories_cannot_fit_in_memory_is_refused_before_flying(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    settings, memory = RunSettings("ensemble", STUDY), 23 * 2**30
+    check_memory(settings, 1000, memory)  # 1000 x 15001 x 14 x 8 B = 1.7 GB, three times: fits
+    with pytest.raises(ValueError, match=r"hexa-uq convergence --n 10000"):
+        check_memory(settings, 10_000, memory)  # 17 GB of histories
+    out = tmp_path / "huge"
+    assert main(["mc", "--mode", "ensemble", "--n", "1000000", "--out", str(out)]) == 2
+    assert "refusing 1000000 samples" in capsys.readouterr().err
+    assert not out.exists()

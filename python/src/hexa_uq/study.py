@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import json
 import math
+import os
 import time
 from collections.abc import Callable, Sequence
 from dataclasses import asdict, dataclass
@@ -67,6 +68,29 @@ def check_settings(settings: RunSettings) -> None:
         steps_per_output(settings.step_s, settings.timing)
 
 
+# The statistics hold every history at once, about three times over (the
+# flights, their stack, numpy.percentile's working copy).
+HISTORY_COPIES = 3
+
+
+def physical_memory_bytes() -> int:
+    return os.sysconf("SC_PAGE_SIZE") * os.sysconf("SC_PHYS_PAGES")
+
+
+def check_memory(settings: RunSettings, samples: int, memory_bytes: int | None = None) -> None:
+    """Refuse, before flying, a study whose histories cannot fit in this machine's memory."""
+    per_sample = settings.timing.outputs * len(settings.signals) * 8
+    needed = HISTORY_COPIES * samples * per_sample
+    available = memory_bytes if memory_bytes is not None else physical_memory_bytes()
+    if needed > available:
+        raise ValueError(
+            f"refusing {samples} samples: their time histories ({per_sample / 2**20:.1f} MiB each) would need about "
+            f"{needed / 2**30:.0f} GiB for the statistics, and this machine has {available / 2**30:.0f} GiB. For the "
+            f"spread of the final errors over many samples use `hexa-uq convergence --n {samples}`, which keeps two "
+            "numbers per mission."
+        )
+
+
 @dataclass(frozen=True)
 class StudyRun:
     directory: Path
@@ -96,6 +120,7 @@ def run_study(
     gives (a context manager; a client of None flies in this process), then
     write the outputs."""
     check_settings(plan.settings)
+    check_memory(plan.settings, len(plan.design.samples))
     files = plan.fmu_files()
     for path in files.values():
         if not path.is_file():
