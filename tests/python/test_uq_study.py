@@ -134,6 +134,29 @@ def test_an_ambient_out_of_the_ensembles_range_fails_alone(tmp_path: Path) -> No
         assert abs(float(row["hold_offset_m"]) - expected) < 1e-3
 
 
+SURVIVES_ITS_THREAD = """
+from concurrent.futures import ThreadPoolExecutor
+from hexa_uq.ensemble import EnsembleRunner
+from hexa_uq.flight import Ambient, RunSettings, Sample
+from hexa_uq.fmu import CLOSED_LOOP, ENSEMBLE, FmuArchive, fmu_path
+from hexa_uq.signals import STUDY
+
+fmus = {m: FmuArchive(fmu_path(m)) for m in (ENSEMBLE, CLOSED_LOOP)}
+runner = EnsembleRunner(fmus, RunSettings("ensemble", STUDY))
+pool = ThreadPoolExecutor(1)  # a Dask worker's executor thread
+flights = pool.submit(runner.fly_chunk, [Sample(0, Ambient(290.0, 95000.0))]).result()
+runner.close()  # freed while the thread that stepped it lives on
+pool.shutdown()  # then that thread exits
+print(flights[0].status)
+"""
+
+
+def test_the_ensemble_instance_freed_before_its_stepping_thread_ends_leaves_the_process_alive() -> None:
+    done = subprocess.run([sys.executable, "-c", SURVIVES_ITS_THREAD], capture_output=True, text=True, timeout=120)
+    assert done.returncode == 0, (done.returncode, done.stderr[-2000:])  # -11: a segmentation fault
+    assert done.stdout.strip() == "ok"
+
+
 def test_altitude_spread_is_much_larger_than_horizontal(closed_loop: StudyRun) -> None:
     altitude = band_width(closed_loop.directory, "r[3]")
     horizontal = max(band_width(closed_loop.directory, s) for s in ("r[1]", "r[2]"))
