@@ -24,7 +24,8 @@ from fmpy import read_model_description
 from hexa_uq.cli import main
 from hexa_uq.cluster import PLUGIN_PREFIX
 from hexa_uq.flight import RunSettings
-from hexa_uq.fmu import CLOSED_LOOP, default_fmu_dir, fmu_path
+from hexa_uq.fmu import CLOSED_LOOP, ENSEMBLE, archive, default_fmu_dir, fmu_path, status_of
+from hexa_uq.fmu3 import Fmu3
 from hexa_uq.report import write_report
 from hexa_uq.sampling import Box, draw
 from hexa_uq.signals import STATISTICS, STUDY
@@ -132,6 +133,17 @@ def test_an_ambient_out_of_the_ensembles_range_fails_alone(tmp_path: Path) -> No
     for row in (table[0], table[2]):
         expected = independent_offset(float(row["T_amb"]), float(row["p_amb"]), description)
         assert abs(float(row["hold_offset_m"]) - expected) < 1e-3
+
+
+def test_the_ensembles_own_messages_reach_the_study() -> None:
+    fmu = Fmu3(archive(fmu_path(ENSEMBLE)), "messages")
+    try:
+        fmu.configure_uint64("N", 2)
+        assert status_of(fmu.slave.setFloat64, [fmu.vr["T_amb"]], [293.15, 1.0]) == 3
+        said = fmu.problems()
+        assert any("T_amb[2] = 1" in m and "223.15" in m for m in said), said
+    finally:
+        fmu.free()
 
 
 SURVIVES_ITS_THREAD = """

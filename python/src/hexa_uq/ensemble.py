@@ -39,6 +39,7 @@ from .flight import (
 )
 from .fmu import CLOSED_LOOP, ENSEMBLE, FMI_DISCARD, FMI_WARNING, FmuArchive
 from .fmu3 import Fmu3, value_references
+from .signals import REFERENCE
 
 SIZE = "N"  # the structural parameter: vehicles in the instance
 AMBIENT = ("T_amb", "p_amb")  # K, Pa: one element per vehicle
@@ -163,8 +164,6 @@ class EnsembleRunner:
         self.settings = settings
         self._archive = fmus[ENSEMBLE]
         self._closed_loop = fmus[CLOSED_LOOP]
-        from .signals import REFERENCE
-
         self._reference_names = tuple(s for s in settings.signals if s in REFERENCE)
         self._layout = OutputLayout.of(self._archive, settings.signals, REFERENCE)
         self._reference: NDArray[np.float64] | None = None
@@ -203,7 +202,7 @@ class EnsembleRunner:
                 flown = {s.index: Flight(s, failure.status, str(failure)) for s in admitted}
             else:
                 flown = {f.sample.index: f for f in flights_of(admitted, outcome)}
-        return [flown.get(s.index) or Flight(s, REJECTED, refused[s.index] or "") for s in samples]
+        return [flown[s.index] if s.index in flown else Flight(s, REJECTED, refused[s.index] or "") for s in samples]
 
     def _instance(self) -> Fmu3:
         if self._fmu is not None and self._fmu.reset():

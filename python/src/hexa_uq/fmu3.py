@@ -11,7 +11,7 @@ fmi3GetBoolean and fmi3DoStep through ctypes with raw buffer addresses."""
 from __future__ import annotations
 
 import ctypes
-from ctypes import c_bool, c_double, c_int, c_size_t, c_uint, c_uint64, c_void_p
+from ctypes import c_bool, c_double, c_int, c_size_t, c_uint, c_void_p
 from typing import Any
 
 from fmpy.fmi1 import FMICallException
@@ -40,7 +40,8 @@ class Fmu3:
             modelIdentifier=archive.model,
             instanceName=name,
         )
-        self.slave.instantiate(loggingOn=False, logMessage=self._log)
+        # FMI 3.0: with loggingOn false the FMU calls logMessage not even for errors.
+        self.slave.instantiate(loggingOn=True, logMessage=self._log)
         functions = {}
         for function_name, argtypes in _SIGNATURES.items():
             # `dll[name]` makes a new function object: FMPy's own stays untouched.
@@ -114,7 +115,3 @@ class Fmu3:
 
 def value_references(vrs: list[int]) -> ctypes.Array[c_uint]:
     return (c_uint * len(vrs))(*vrs)
-
-
-def uint64s(values: list[int]) -> ctypes.Array[c_uint64]:
-    return (c_uint64 * len(values))(*values)
