@@ -118,6 +118,12 @@ fn one_bad_element_refuses_the_whole_array() {
     let (mut s, _) = session::<EnsembleFmu>();
     values[5] = f64::NAN;
     assert_eq!(s.set_real_values("set", &[t], &values), Status::Error);
+    // Seven values for T_amb[8]: refused before any is read or written.
+    let (mut s, messages) = session::<EnsembleFmu>();
+    assert_eq!(s.set_real_values("set", &[t], &[300.0; 7]), Status::Error);
+    assert!(said(&messages, "7 values given for value references that stand for 8"));
+    let (mut s, _) = session::<EnsembleFmu>();
+    assert_eq!(s.get_real_values("get", &[t], &mut [0.0; 9]), Status::Error);
 }
 
 /// Reads a variable's every value.

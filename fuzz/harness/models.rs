@@ -91,6 +91,9 @@ impl ModelInfo {
                     }
                     Kind::Boolean { .. } => (VarType::Boolean, None, None, None),
                     Kind::String { .. } => (VarType::String, None, None, None),
+                    // FMI 3.0 only (the ensemble's N): never in an FMI 2.0 model,
+                    // whose description would have failed above.
+                    Kind::UInt64 { .. } => panic!("{}: a UInt64 in an FMI 2.0 model", M::IDENTIFIER),
                 };
                 VarInfo {
                     vr: vr as u32,

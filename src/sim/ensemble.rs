@@ -537,7 +537,7 @@ impl Ensemble {
         if saved.grid.committed_samples() as f64 > elapsed_samples + 2.0 {
             return Err("the saved sample count does not fit the saved time".into());
         }
-        let mut grid = self.clock.grid;
+        let mut grid = SampleGrid::new(period, self.shared.start_time_s);
         for _ in 0..saved.grid.committed_samples() {
             grid.commit();
         }

@@ -9,10 +9,12 @@ from __future__ import annotations
 import struct
 
 import pytest
+from fmpy import simulate_fmu
+from fmpy.fmi1 import FMICallException
 from fmpy.fmi3 import FMU3Slave
 
 from fmi3_instance import ERROR, OK, Fmu3, status_of
-from nominal import CLOSED_LOOP, ENSEMBLE
+from nominal import CLOSED_LOOP, ENSEMBLE, Version, fmu_path
 
 # Cold and dense, nominal, hot and thin: inside the declared ranges.
 AMBIENTS = [(263.15, 105_000.0), (293.15, 101_325.0), (313.15, 78_418.0)]
@@ -55,7 +57,9 @@ def test_the_arrays_equal_three_hexa_airship_runs_bit_for_bit() -> None:
     s = slave(fmu)
     s.setFloat64([fmu.vr["T_amb"]], [t for t, _ in AMBIENTS])
     s.setFloat64([fmu.vr["p_amb"]], [p for _, p in AMBIENTS])
-    singles = [Fmu3(CLOSED_LOOP, name=f"vehicle{i}").start({"T_amb": t, "p_amb": p}) for i, (t, p) in enumerate(AMBIENTS)]
+    singles = [
+        Fmu3(CLOSED_LOOP, name=f"vehicle{i}").start({"T_amb": t, "p_amb": p}) for i, (t, p) in enumerate(AMBIENTS)
+    ]
     s.enterInitializationMode(startTime=0.0)
     s.exitInitializationMode()
     n = len(AMBIENTS)
@@ -112,3 +116,21 @@ def test_n_is_a_structural_parameter_set_in_configuration_mode_only() -> None:
     assert status_of(slave(fmu).setFloat64, [fmu.vr["T_amb"]], [300.0, 301.0]) == OK
     assert list(slave(fmu).getFloat64([fmu.vr["T_amb"]], nValues=2)) == [300.0, 301.0]
     fmu.free()
+
+
+def test_simulate_fmu_takes_an_array_start_value_but_cannot_change_n() -> None:
+    """FMPy's `simulate_fmu` at the default N = 8: T_amb given as a list, each
+    vehicle's lift is V g p / (R_air T) (7), (56) at its own temperature; N
+    as a start value is set outside Configuration Mode and refused."""
+    path = str(fmu_path(ENSEMBLE, Version.FMI3))
+    temperatures = [263.15 + 10.0 * i for i in range(8)]
+    result = simulate_fmu(path, stop_time=0.05, output_interval=0.01, start_values={"T_amb": temperatures})
+    lift = list(result[-1]["F_b"])
+    pressure = 101_325.0
+    fmu = Fmu3(ENSEMBLE)
+    starts = {v.name: v.start for v in fmu.description.modelVariables}
+    volume, gravity, r_air = (float(starts[k]) for k in ("V", "g", "R_air"))
+    expected = [volume * gravity * pressure / (r_air * t) for t in temperatures]
+    assert lift == pytest.approx(expected, rel=1e-12)
+    with pytest.raises(FMICallException):
+        simulate_fmu(path, stop_time=0.05, start_values={"N": 3})

@@ -54,9 +54,23 @@ impl<M: Model> Session<M> {
         Status::Ok
     }
 
-    /// Reads Float64 values, a sized array's all at once; `values` holds
-    /// exactly [`Session::values_named`] values (checked by the caller).
+    /// Fails unless `vrs` stand for exactly `count` values now.
+    fn check_count(&mut self, function: &str, vrs: &[u32], count: usize) -> Result<(), Status> {
+        match self.values_named(vrs) {
+            Ok(named) if named == count => Ok(()),
+            Ok(named) => Err(self.fail(&format!(
+                "{function}: {count} values given for value references that stand for {named}"
+            ))),
+            Err(vr) => Err(self.fail(&format!("{function}: unknown value reference {vr}"))),
+        }
+    }
+
+    /// Reads Float64 values, a sized array's all at once; `values` must hold
+    /// exactly [`Session::values_named`] values.
     pub fn get_real_values(&mut self, function: &str, vrs: &[u32], values: &mut [f64]) -> Status {
+        if let Err(status) = self.check_count(function, vrs, values.len()) {
+            return status;
+        }
         let status = match self.bring_up_to_date(function) {
             Ok(s) => s,
             Err(s) => return s,
@@ -155,6 +169,9 @@ impl<M: Model> Session<M> {
     /// checked first, then all are written as one batch (tunable parameters
     /// between steps applied together, undone together if rejected).
     pub fn set_real_values(&mut self, function: &str, vrs: &[u32], values: &[f64]) -> Status {
+        if let Err(status) = self.check_count(function, vrs, values.len()) {
+            return status;
+        }
         if let Some(why) = self.refuse_real_values(vrs, values) {
             return self.fail(&format!("{function}: {why}"));
         }
@@ -181,9 +198,12 @@ impl<M: Model> Session<M> {
         })
     }
 
-    /// Reads Boolean values, a sized array's all at once (`values` holds
+    /// Reads Boolean values, a sized array's all at once (`values` must hold
     /// [`Session::values_named`] values).
     pub fn get_boolean_values(&mut self, function: &str, vrs: &[u32], values: &mut [bool]) -> Status {
+        if let Err(status) = self.check_count(function, vrs, values.len()) {
+            return status;
+        }
         let (table, model) = (self.table(), self.model());
         let mut at = 0;
         for &vr in vrs {
@@ -217,6 +237,13 @@ impl<M: Model> Session<M> {
 
     /// Reads UInt64 values (structural parameters: one value each).
     pub fn get_uint64(&mut self, function: &str, vrs: &[u32], values: &mut [u64]) -> Status {
+        if vrs.len() != values.len() {
+            return self.fail(&format!(
+                "{function}: {} values for {} value references",
+                values.len(),
+                vrs.len()
+            ));
+        }
         let (table, model) = (self.table(), self.model());
         for (&vr, out) in vrs.iter().zip(values.iter_mut()) {
             match table.scalar(vr) {
@@ -244,6 +271,13 @@ impl<M: Model> Session<M> {
     /// Writes UInt64 values (structural parameters, in Configuration Mode),
     /// each checked against its range first.
     pub fn set_uint64(&mut self, function: &str, vrs: &[u32], values: &[u64]) -> Status {
+        if vrs.len() != values.len() {
+            return self.fail(&format!(
+                "{function}: {} values for {} value references",
+                values.len(),
+                vrs.len()
+            ));
+        }
         let table = self.shared_table();
         for (&vr, &x) in vrs.iter().zip(values) {
             let why = match table.scalar(vr) {

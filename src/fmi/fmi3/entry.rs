@@ -1702,4 +1702,83 @@ mod tests {
             fmi3FreeInstance(c);
         }
     }
+
+    /// The ensemble through its C entry points: Configuration Mode sets `N`,
+    /// then `nValues` must count every array element (rows x columns) and
+    /// `time` once; a wrong count is an error before any value is touched.
+    #[test]
+    fn the_ensemble_counts_array_values_and_sets_n_in_configuration_mode() {
+        use crate::fmi::EnsembleFmu;
+        let table = EnsembleFmu::build_table().unwrap();
+        let token = Fmi3Description::of::<EnsembleFmu>(&table).unwrap().token;
+        let vr = |name| table.value_reference(name).unwrap();
+        let (n, r, phi, t_amb, diverged) = (vr("N"), vr("r"), vr("phi"), vr("T_amb"), vr("diverged"));
+        let time = time_value_reference(&table);
+        let seen = Seen::default();
+        let c = instantiate("test", &token, true, false, &seen);
+        assert!(!c.is_null());
+        // SAFETY: `c` is live; every array holds the count given.
+        unsafe {
+            assert_eq!(
+                fmi3SetUInt64(c, &n, 1, &2, 1),
+                Fmi3Status::Error,
+                "not in configuration mode"
+            );
+            assert_eq!(fmi3Reset(c), Fmi3Status::Ok);
+            assert_eq!(fmi3ExitConfigurationMode(c), Fmi3Status::Error, "not entered");
+            assert_eq!(fmi3Reset(c), Fmi3Status::Ok);
+            assert_eq!(fmi3EnterConfigurationMode(c), Fmi3Status::Ok);
+            assert_eq!(fmi3SetUInt64(c, &n, 1, &2, 1), Fmi3Status::Ok);
+            assert_eq!(fmi3ExitConfigurationMode(c), Fmi3Status::Ok);
+            let mut count = 0u64;
+            assert_eq!(fmi3GetUInt64(c, &n, 1, &mut count, 1), Fmi3Status::Ok);
+            assert_eq!(count, 2);
+            assert_eq!(fmi3SetFloat64(c, &t_amb, 1, [270.0, 310.0].as_ptr(), 2), Fmi3Status::Ok);
+            assert_eq!(
+                fmi3EnterInitializationMode(c, false, 0.0, 0.0, false, 0.0),
+                Fmi3Status::Ok
+            );
+            assert_eq!(fmi3ExitInitializationMode(c), Fmi3Status::Ok);
+            let mut values = [f64::NAN; 10];
+            // r[2,3], phi[2], time: 6 + 2 + 1 values.
+            let vrs = [r, phi, time];
+            assert_eq!(
+                fmi3GetFloat64(c, vrs.as_ptr(), 3, values.as_mut_ptr(), 9),
+                Fmi3Status::Ok
+            );
+            assert_eq!(values[..9].iter().filter(|x| x.is_finite()).count(), 9);
+            assert!(values[9].is_nan(), "nothing written past nValues");
+            let mut flags = [true; 2];
+            assert_eq!(fmi3GetBoolean(c, &diverged, 1, flags.as_mut_ptr(), 2), Fmi3Status::Ok);
+            assert_eq!(flags, [false; 2]);
+            for wrong in [8, 10] {
+                let mut values = [f64::NAN; 10];
+                assert_eq!(
+                    fmi3GetFloat64(c, vrs.as_ptr(), 3, values.as_mut_ptr(), wrong),
+                    Fmi3Status::Error
+                );
+                assert!(values.iter().all(|x| x.is_nan()), "nothing written");
+                assert_eq!(fmi3Reset(c), Fmi3Status::Ok);
+                assert_eq!(fmi3EnterConfigurationMode(c), Fmi3Status::Ok);
+                assert_eq!(fmi3SetUInt64(c, &n, 1, &2, 1), Fmi3Status::Ok);
+                assert_eq!(fmi3ExitConfigurationMode(c), Fmi3Status::Ok);
+                assert_eq!(
+                    fmi3EnterInitializationMode(c, false, 0.0, 0.0, false, 0.0),
+                    Fmi3Status::Ok
+                );
+            }
+            assert!(
+                seen.lock()
+                    .unwrap()
+                    .iter()
+                    .any(|m| m.contains("nValues = 8, but the 3 value references stand for 9 values"))
+            );
+            assert_eq!(
+                fmi3SetFloat64(c, &t_amb, 1, [270.0, 310.0, 300.0].as_ptr(), 3),
+                Fmi3Status::Error,
+                "3 values for T_amb[2]"
+            );
+            fmi3FreeInstance(c);
+        }
+    }
 }

@@ -21,7 +21,7 @@ use super::blocks::{
     MissionLegs, PRESSURE_RANGE_PA, TEMPERATURE_RANGE_K, check_integration_step, check_restored_state, check_state,
     controller_parameters, integration_step_parameter, mission_legs_parameter, mission_parameters, vehicle_parameters,
 };
-use crate::control::Mission;
+use crate::control::{ControllerOutput, Mission};
 use crate::fmi::core::{
     CoSimulation, DefaultExperiment, Model, Outcome, RealAttrs, StepError, TableBuilder, Variability, VariableTable,
 };
@@ -107,6 +107,10 @@ impl EnsembleFmu {
     fn of_state(&self, vehicle: usize, f: impl Fn(&PlantState) -> f64) -> f64 {
         self.state(vehicle).as_ref().map_or(f64::NAN, f)
     }
+    /// Vehicle `i`'s held controller output, if there is such a vehicle.
+    fn held(&self, vehicle: usize) -> Option<ControllerOutput> {
+        (vehicle < self.running.len()).then(|| self.running.held_output(vehicle))
+    }
     fn rebuild(&mut self, start_time_s: f64) -> Result<Ensemble, String> {
         check_integration_step(self.config.integration_step_s, &self.config.vehicle)?;
         // The controller's design model is the plant's Table 1 (as in HexaAirship).
@@ -177,11 +181,7 @@ fn declare(b: &mut TableBuilder<EnsembleFmu>) {
         rows,
         RealAttrs::unit("N").min(0.0),
         "Force magnitude command |Fbar_G| (32) of each vehicle",
-        |m, i| {
-            (i < m.running.len())
-                .then(|| m.running.held_output(i).force_magnitude_cmd_n)
-                .unwrap_or(f64::NAN)
-        },
+        |m, i| m.held(i).map_or(f64::NAN, |h| h.force_magnitude_cmd_n),
     );
     b.sized_output(
         "T_cmd",
@@ -189,11 +189,7 @@ fn declare(b: &mut TableBuilder<EnsembleFmu>) {
         rows,
         RealAttrs::unit("N.m"),
         "Torque command Tbar_c in S_B (37) of each vehicle",
-        |m, k| {
-            (k / 3 < m.running.len())
-                .then(|| m.running.held_output(k / 3).torque_cmd_b_n_m[k % 3])
-                .unwrap_or(f64::NAN)
-        },
+        |m, k| m.held(k / 3).map_or(f64::NAN, |h| h.torque_cmd_b_n_m[k % 3]),
     );
     b.sized_output(
         "F_b",
@@ -201,7 +197,13 @@ fn declare(b: &mut TableBuilder<EnsembleFmu>) {
         rows,
         RealAttrs::unit("N").min(0.0),
         "Aerostatic lift V g rho_air (7) of each vehicle",
-        |m, i| (i < m.running.len()).then(|| m.running.lift_n(i)).unwrap_or(f64::NAN),
+        |m, i| {
+            if i < m.running.len() {
+                m.running.lift_n(i)
+            } else {
+                f64::NAN
+            }
+        },
     );
     b.sized_boolean_output(
         "diverged",
@@ -386,7 +388,7 @@ impl CoSimulation for EnsembleFmu {
 }
 
 #[cfg(test)]
-#[allow(clippy::unwrap_used)]
+#[allow(clippy::unwrap_used, clippy::panic)]
 mod tests {
     use super::*;
 
@@ -412,8 +414,8 @@ mod tests {
     }
 
     /// Within the declared ranges no (T, p) makes one vehicle diverge while
-    /// the others fly, so the divergence is forced: vehicle 1's velocity is
-    /// set past the physical range, vehicle 2's state to NaN.
+    /// the others fly, so the divergence is forced: vehicle 1 is put 2000 km
+    /// away (past the physical range |r| <= 1e6 m), vehicle 2's state to NaN.
     #[test]
     fn a_vehicle_forced_to_diverge_stops_alone_and_the_others_keep_their_bits() {
         let mut forced = EnsembleFmu::new().unwrap();
@@ -432,9 +434,9 @@ mod tests {
         forced.initialize(0.0).unwrap();
         assert_eq!(forced.do_step(0.0, 0.01).unwrap(), Outcome::Ok);
         let mut free = forced.clone();
-        let mut fast = forced.running.state(1);
-        fast.vector[3] = 2e4;
-        forced.running.set_state(1, &fast);
+        let mut far = forced.running.state(1);
+        far.vector[0] = 2e6;
+        forced.running.set_state(1, &far);
         let mut broken = forced.running.state(2);
         broken.vector[0] = f64::NAN;
         forced.running.set_state(2, &broken);
@@ -454,7 +456,7 @@ mod tests {
         assert_eq!(forced.running.status(1), VehicleStatus::Diverged { time_s: 0.01 });
         assert_eq!(
             forced.running.state(1).vector,
-            fast.vector,
+            far.vector,
             "kept its state of the step's start"
         );
         assert!(matches!(forced.running.status(2), VehicleStatus::Diverged { .. }));
@@ -468,7 +470,7 @@ mod tests {
             let t = f64::from(step) * 0.01;
             assert_eq!(forced.do_step(t, 0.01).unwrap(), Outcome::Ok, "warned once only");
             assert_eq!(free.do_step(t, 0.01).unwrap(), Outcome::Ok);
-            assert_eq!(forced.running.state(1).vector, fast.vector, "stopped");
+            assert_eq!(forced.running.state(1).vector, far.vector, "stopped");
         }
     }
 }
