@@ -1,5 +1,5 @@
 //! The exported `fmi3*` functions common to the interface types and those of
-//! co-simulation (model exchange: [`super::model_exchange`]). Each function
+//! co-simulation (model exchange: the sibling module `model_exchange`). Each function
 //! turns its C arguments into slices and strings (refusing null pointers),
 //! asks the state table whether the call is allowed now, and hands the call
 //! to the version-neutral instance, catching any panic so that none unwinds

@@ -37,7 +37,7 @@ pub const VEHICLE_COUNT_START: u64 = 8;
 /// Declared range of the controller period `Ts`, s (as `HexaAirship`'s).
 const CONTROLLER_PERIOD_RANGE_S: (f64, f64) = (1e-5, 0.1);
 
-/// The ensemble FMU's data. Its saved form ([`Saved`]) holds the parameters
+/// The ensemble FMU's data. Its saved form (a private `Saved`) holds the parameters
 /// and the ensemble's [`EnsembleDynamics`]; the ensemble is rebuilt from them.
 #[derive(Clone, Serialize, Deserialize)]
 #[serde(into = "Saved", try_from = "Saved")]
