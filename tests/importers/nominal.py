@@ -20,6 +20,7 @@ SSP_PATH = FMU_DIR / "HexaAirship.ssp"
 # Built by `make fmus` beside the FMUs' binary (`make mission-bin`).
 MISSION_BIN = ROOT / "target" / "x86_64-unknown-linux-gnu" / "release" / "airship_mission"
 PLANT, CONTROLLER, CLOSED_LOOP = "HexaAirshipPlant", "HexaAirshipController", "HexaAirship"
+ENSEMBLE = "HexaAirshipEnsemble"  # FMI 3.0 only
 
 STOP_TIME_S = 150.0
 STEP_S = 0.001

@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import json
 import math
+import os
 import time
 from collections.abc import Callable, Sequence
 from dataclasses import asdict, dataclass
@@ -17,7 +18,9 @@ from tqdm import tqdm
 
 from . import outputs
 from .cluster import fly
+from .cluster import landed as encoded
 from .cosim import RECOMMENDED_STEP_S, STABLE_STEP_LIMIT_S, steps_per_output
+from .ensemble import MEASURED_REFUSAL, default_chunk
 from .flight import CONTROLLER_MEASURED, CONTROLLER_NOMINAL, RunSettings, Sample
 from .fmu import FmuArchive, fmu_path
 from .modes import MODES
@@ -39,6 +42,7 @@ class StudyPlan:
     settings: RunSettings
     design: Design
     fmu_dir: Path
+    chunk: int | None = None  # samples per task of a chunked mode (None: `chunk_size` decides); not in the plan
 
     def fmu_files(self) -> dict[str, Path]:
         return {model: fmu_path(model, self.fmu_dir) for model in MODES[self.settings.mode].models}
@@ -50,6 +54,8 @@ def check_settings(settings: RunSettings) -> None:
         raise ValueError(f"unknown mode {settings.mode!r}; choose one of {', '.join(MODES)}")
     if settings.controller_ambient not in (CONTROLLER_NOMINAL, CONTROLLER_MEASURED):
         raise ValueError(f"--controller-ambient must be {CONTROLLER_NOMINAL} or {CONTROLLER_MEASURED}")
+    if settings.mode == "ensemble" and settings.controller_ambient == CONTROLLER_MEASURED:
+        raise ValueError(MEASURED_REFUSAL)
     if settings.mode == "cosim":
         if not (math.isfinite(settings.step_s) and settings.step_s > 0.0):
             raise ValueError(f"--step must be a positive number of seconds, not {settings.step_s}")
@@ -60,6 +66,29 @@ def check_settings(settings: RunSettings) -> None:
                 f"oscillation grows until the mission fails). Use {RECOMMENDED_STEP_S * 1e3:g} ms or less."
             )
         steps_per_output(settings.step_s, settings.timing)
+
+
+# The statistics hold every history at once, about three times over (the
+# flights, their stack, numpy.percentile's working copy).
+HISTORY_COPIES = 3
+
+
+def physical_memory_bytes() -> int:
+    return os.sysconf("SC_PAGE_SIZE") * os.sysconf("SC_PHYS_PAGES")
+
+
+def check_memory(settings: RunSettings, samples: int, memory_bytes: int | None = None) -> None:
+    """Refuse, before flying, a study whose histories cannot fit in this machine's memory."""
+    per_sample = settings.timing.outputs * len(settings.signals) * 8
+    needed = HISTORY_COPIES * samples * per_sample
+    available = memory_bytes if memory_bytes is not None else physical_memory_bytes()
+    if needed > available:
+        raise ValueError(
+            f"refusing {samples} samples: their time histories ({per_sample / 2**20:.1f} MiB each) would need about "
+            f"{needed / 2**30:.0f} GiB for the statistics, and this machine has {available / 2**30:.0f} GiB. For the "
+            f"spread of the final errors over many samples use `hexa-uq convergence --n {samples}`, which keeps two "
+            "numbers per mission."
+        )
 
 
 @dataclass(frozen=True)
@@ -88,8 +117,10 @@ def run_study(
     say: Callable[[str], None] = print,
 ) -> StudyRun:
     """Fly what `directory` lacks of `plan` on the client `client_factory()`
-    gives (a context manager), then write the outputs."""
+    gives (a context manager; a client of None flies in this process), then
+    write the outputs."""
     check_settings(plan.settings)
+    check_memory(plan.settings, len(plan.design.samples))
     files = plan.fmu_files()
     for path in files.values():
         if not path.is_file():
@@ -150,12 +181,29 @@ class Stopwatch:
         return time.perf_counter() - self._start
 
 
+def workers_of(client: Client | None) -> int:
+    return 1 if client is None else max(1, len(client.scheduler_info()["workers"]))
+
+
+def chunk_size(settings: RunSettings, samples: int, workers: int, requested: int | None = None) -> int:
+    """Samples per task: 1 unless the mode is chunked; then `requested`, or
+    the samples spread evenly over the workers within the memory bound of a chunk."""
+    if not MODES[settings.mode].chunked:
+        return 1
+    if requested is not None:
+        if requested < 1:
+            raise ValueError(f"--chunk must be at least 1, not {requested}")
+        return requested
+    return max(1, min(default_chunk(settings), math.ceil(samples / workers)))
+
+
 def fly_and_save(
-    client: Client, plan: StudyPlan, files: dict[str, Path], todo: Sequence[Sample], store: StudyStore
+    client: Client | None, plan: StudyPlan, files: dict[str, Path], todo: Sequence[Sample], store: StudyStore
 ) -> None:
+    chunk = chunk_size(plan.settings, len(todo), workers_of(client), plan.chunk)
     # tqdm shows samples done, rate and ETA on a terminal and stays quiet elsewhere.
     with tqdm(total=len(todo), unit="sample", disable=None, desc="flying") as bar:
-        for landed in fly(client, files, plan.settings, todo):
+        for landed in fly(client, files, plan.settings, todo, encoded, chunk=chunk):
             store.save_encoded(landed.sample.index, landed.payload)
             bar.update()
 
