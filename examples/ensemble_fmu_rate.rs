@@ -3,17 +3,18 @@
 //! ensemble and N scalar closed loops, for one N:
 //!
 //! ```sh
-//! cargo run --release --example ensemble_fmu_rate -- N [duration_s] [step_s]
+//! cargo run --release --example ensemble_fmu_rate -- N [duration_s] [step_s] [fmu|library|scalar]
 //! ```
 //!
 //! The FMU path: instantiate, `N` in Configuration Mode, `T_amb[N]` and
 //! `p_amb[N]` as arrays, then per communication step `fmi3DoStep` and one
-//! `fmi3GetFloat64` of all eight output arrays (15 N values). The library
+//! `fmi3GetFloat64` of all eight output arrays (14 N values). The library
 //! path: `Ensemble::advance_to` on the same communication grid, reading the
 //! same outputs. The scalar path: N `ClosedLoop`s on the same grid, split
 //! over the same threads. Prints the wall time of each and missions per
 //! second scaled to the nominal 150 s mission; the instruction set is the
-//! ensemble's default (`InstructionSet::preferred`).
+//! ensemble's default (`InstructionSet::preferred`). A fourth argument runs
+//! one path only (for `valgrind --tool=callgrind`: instruction counts).
 
 use hexa_airship::fmi::EnsembleFmu;
 use hexa_airship::fmi::core::Model;
@@ -93,7 +94,7 @@ fn through_fmu(ambients: &[Ambient], duration_s: f64, step_s: f64) -> f64 {
             .iter()
             .map(|name| vr(name))
             .collect();
-        let mut values = vec![0.0; 15 * n];
+        let mut values = vec![0.0; 14 * n];
         let steps = (duration_s / step_s).round() as usize;
         let (mut event, mut terminate, mut early, mut last) = (false, false, false, 0.0);
         for k in 0..steps {
@@ -177,13 +178,21 @@ fn main() {
         let missions_per_s = n as f64 * duration_s / MISSION_S / wall_s;
         println!("{what:>28}: {wall_s:8.3} s wall, {missions_per_s:8.2} missions/s (150 s missions)");
     };
-    let start = Instant::now();
-    std::hint::black_box(through_fmu(&ambients, duration_s, step_s));
-    report("FMU (fmi3 C entry points)", start.elapsed().as_secs_f64());
-    let start = Instant::now();
-    std::hint::black_box(through_library(&ambients, duration_s, step_s));
-    report("library Ensemble", start.elapsed().as_secs_f64());
-    let start = Instant::now();
-    std::hint::black_box(scalar_loops(&ambients, duration_s, step_s, threads));
-    report("scalar ClosedLoop x N", start.elapsed().as_secs_f64());
+    let only = args.get(3).map(String::as_str);
+    let runs = only.is_none_or(|p| p == "fmu");
+    if runs {
+        let start = Instant::now();
+        std::hint::black_box(through_fmu(&ambients, duration_s, step_s));
+        report("FMU (fmi3 C entry points)", start.elapsed().as_secs_f64());
+    }
+    if only.is_none_or(|p| p == "library") {
+        let start = Instant::now();
+        std::hint::black_box(through_library(&ambients, duration_s, step_s));
+        report("library Ensemble", start.elapsed().as_secs_f64());
+    }
+    if only.is_none_or(|p| p == "scalar") {
+        let start = Instant::now();
+        std::hint::black_box(scalar_loops(&ambients, duration_s, step_s, threads));
+        report("scalar ClosedLoop x N", start.elapsed().as_secs_f64());
+    }
 }
