@@ -224,3 +224,26 @@ fn a_saved_state_survives_its_byte_form_and_a_corrupt_one_is_refused() {
     corrupt[at] = b'9'; // 98418 Pa: in range; the checksum must catch it
     assert!(restored.deserialize(&corrupt).is_err());
 }
+
+#[test]
+fn a_state_saved_in_configuration_mode_keeps_n_and_the_arrays() {
+    let (mut s, _) = session::<EnsembleFmu>();
+    let (n, t) = (vr(&s, "N"), vr(&s, "T_amb"));
+    assert_eq!(s.enter_configuration_mode("enter"), Status::Ok);
+    assert_eq!(s.set_uint64("set", &[n], &[3]), Status::Ok);
+    let bytes = s.serialize(&s.snapshot()).unwrap();
+    assert_eq!(s.exit_configuration_mode("exit"), Status::Ok);
+    assert_eq!(s.set_real_values("set", &[t], &[300.0, 301.0, 302.0]), Status::Ok);
+    let saved = s.serialize(&s.snapshot()).unwrap();
+
+    let (mut fresh, _) = session::<EnsembleFmu>();
+    let configuring = fresh.deserialize(&bytes).unwrap();
+    fresh.restore(&configuring);
+    assert_eq!(fresh.state(), ModelState::ConfigurationMode);
+    assert_eq!(fresh.values_named(&[t]), Ok(3));
+    let instantiated = fresh.deserialize(&saved).unwrap();
+    fresh.restore(&instantiated);
+    assert_eq!(all(&mut fresh, "T_amb"), [300.0, 301.0, 302.0]);
+    assert_eq!(fresh.enter_initialization_mode("init"), Status::Ok);
+    assert_eq!(fresh.values_named(&[vr(&fresh, "r")]), Ok(9));
+}

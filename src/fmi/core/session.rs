@@ -697,13 +697,16 @@ impl<M: Model> Session<M> {
         // these states (set between steps they are applied at once).
         let pending =
             matches!(snapshot.state, ModelState::InitializationMode | ModelState::Error) && snapshot.parameters_changed;
-        if snapshot.parameters_changed && !pending && snapshot.state != ModelState::Instantiated {
+        // Before initialization (instantiated, or configuring the structural
+        // parameters) a state is only the values a master set.
+        let before_initialization = matches!(snapshot.state, ModelState::Instantiated | ModelState::ConfigurationMode);
+        if snapshot.parameters_changed && !pending && !before_initialization {
             return Err(format!(
                 "the saved state has parameters pending initialization in state {:?}, where no instance has them",
                 snapshot.state
             ));
         }
-        if pending || snapshot.state == ModelState::Instantiated {
+        if pending || before_initialization {
             snapshot.model = self.settable_values_on_fresh_model(&snapshot.model)?;
             return Ok(snapshot);
         }
