@@ -104,6 +104,26 @@ fn every_lane_is_the_scalar_loop_bit_for_bit_on_every_instruction_set() {
 }
 
 #[test]
+fn any_number_of_threads_flies_the_same_bits() {
+    // 3 lane groups: one chunk on the caller's thread (1 thread), two chunks
+    // (2 threads), one group per thread (3), more threads than groups (5).
+    let config = ClosedLoopConfig::default();
+    let n = 2 * LANES + 1;
+    let ambients = ambients(n);
+    let scalar: Vec<_> = ambients.iter().map(|a| scalar_run(&config, *a)).collect();
+    for threads in [1, 2, 3, 5] {
+        let mut ensemble = Ensemble::new(&config, &ambients).unwrap();
+        ensemble.set_threads(threads);
+        let lanes = ensemble_run(&mut ensemble);
+        for (i, expected) in scalar.iter().enumerate() {
+            for (j, instant) in expected.iter().enumerate() {
+                assert_eq!(&lanes[j][i], instant, "{threads} threads, vehicle {i}, instant {j}");
+            }
+        }
+    }
+}
+
+#[test]
 fn a_diverging_lane_stops_and_leaves_the_others_bits_alone() {
     let config = ClosedLoopConfig::default();
     let n = LANES + 3; // the diverging vehicle shares its group with seven others

@@ -635,15 +635,77 @@ impl Ensemble {
         }
         let (shared, start, isa) = (&self.shared, self.clock, self.instruction_set);
         let per_thread = self.groups.len().div_ceil(self.threads);
-        let mut chunks = self.groups.chunks_mut(per_thread);
-        let first = chunks.next().expect("an ensemble has a lane group");
-        self.clock = std::thread::scope(|scope| {
-            for chunk in chunks {
-                scope.spawn(move || run_chunk(isa, chunk, shared, start, t_end_s));
-            }
-            run_chunk(isa, first, shared, start, t_end_s)
-        });
+        self.clock = if per_thread >= self.groups.len() {
+            // One chunk: flown on the caller's thread, no thread involved.
+            run_chunk(isa, &mut self.groups, shared, start, t_end_s)
+        } else {
+            fly_on_threads(isa, &mut self.groups, per_thread, shared, start, t_end_s)
+        };
         Ok(())
+    }
+}
+
+/// Flies `groups` in chunks of `per_thread`: the first on this thread, each
+/// other on a thread of its own (or, if the system refuses a thread, on this
+/// one afterwards); returns the clock at the end, which every chunk shares.
+///
+/// Why not `std::thread::scope`: it registers a thread-exit destructor of
+/// the standard library on the *calling* thread (the master's) through a
+/// pthread key, which does not keep this library loaded. A master that
+/// frees the FMU (unloading the library) and later ends that thread, as
+/// FMPy's `freeInstance` does in a Dask worker, then crashes at the thread's
+/// exit. Threads started by [`std::thread::Builder::spawn_unchecked`] and
+/// joined here leave no such destructor (tested through FMPy in a
+/// subprocess: `tests/python/test_uq_study.py`).
+#[allow(unsafe_code)] // starting threads that borrow: every one is joined before the borrows end
+fn fly_on_threads(
+    isa: InstructionSet,
+    groups: &mut [LaneGroup],
+    per_thread: usize,
+    shared: &Shared,
+    start: Clock,
+    t_end_s: f64,
+) -> Clock {
+    let mut chunks = groups.chunks_mut(per_thread.max(1));
+    let Some(first) = chunks.next() else { return start };
+    // Each started thread takes its chunk out of its slot; a slot still full
+    // after the joins is a chunk whose thread could not be started.
+    let mut slots: Vec<Option<&mut [LaneGroup]>> = chunks.map(Some).collect();
+    // Declared after `slots`, so dropped (joining every thread) before it,
+    // on the normal path and when a panic unwinds through here alike.
+    let mut running = JoinOnDrop(Vec::with_capacity(slots.len()));
+    for slot in &mut slots {
+        let job = move || slot.take().map(|chunk| run_chunk(isa, chunk, shared, start, t_end_s));
+        // SAFETY: the thread borrows `slot`, `shared` and through the slot a
+        // chunk of `groups`, all of which outlive this function; `running`
+        // joins the thread before the function returns or unwinds, and
+        // `slots` is not read again until every thread is joined.
+        if let Ok(handle) = unsafe { std::thread::Builder::new().spawn_unchecked(job) } {
+            running.0.push(handle);
+        }
+    }
+    let clock = run_chunk(isa, first, shared, start, t_end_s);
+    // One at a time out of `running`: if a thread panicked, the others are
+    // still in it and joined by its drop while the panic goes on.
+    while let Some(handle) = running.0.pop() {
+        if let Err(panic) = handle.join() {
+            std::panic::resume_unwind(panic);
+        }
+    }
+    for chunk in slots.into_iter().flatten() {
+        run_chunk(isa, chunk, shared, start, t_end_s);
+    }
+    clock
+}
+
+/// Joins every thread it holds when dropped.
+struct JoinOnDrop<T>(Vec<std::thread::JoinHandle<T>>);
+
+impl<T> Drop for JoinOnDrop<T> {
+    fn drop(&mut self) {
+        for handle in self.0.drain(..) {
+            let _finished_or_panicked = handle.join();
+        }
     }
 }
 

@@ -147,6 +147,7 @@ def test_the_ensembles_own_messages_reach_the_study() -> None:
 
 
 SURVIVES_ITS_THREAD = """
+import sys
 from concurrent.futures import ThreadPoolExecutor
 from hexa_uq.ensemble import EnsembleRunner
 from hexa_uq.flight import Ambient, RunSettings, Sample
@@ -156,15 +157,20 @@ from hexa_uq.signals import STUDY
 fmus = {m: FmuArchive(fmu_path(m)) for m in (ENSEMBLE, CLOSED_LOOP)}
 runner = EnsembleRunner(fmus, RunSettings("ensemble", STUDY))
 pool = ThreadPoolExecutor(1)  # a Dask worker's executor thread
-flights = pool.submit(runner.fly_chunk, [Sample(0, Ambient(290.0, 95000.0))]).result()
+samples = [Sample(i, Ambient(290.0, 95000.0 + 10.0 * i)) for i in range(int(sys.argv[1]))]
+flights = pool.submit(runner.fly_chunk, samples).result()
 runner.close()  # freed while the thread that stepped it lives on
 pool.shutdown()  # then that thread exits
-print(flights[0].status)
+print(" ".join(sorted({f.status for f in flights})))
 """
 
 
-def test_the_ensemble_instance_freed_before_its_stepping_thread_ends_leaves_the_process_alive() -> None:
-    done = subprocess.run([sys.executable, "-c", SURVIVES_ITS_THREAD], capture_output=True, text=True, timeout=120)
+@pytest.mark.parametrize("vehicles", [1, 17])  # one lane-group chunk on the caller's thread; two threads
+def test_the_ensemble_instance_freed_before_its_stepping_thread_ends_leaves_the_process_alive(vehicles: int) -> None:
+    """FMPy's freeInstance unloads the library while the thread that stepped
+    the instance lives on; that thread's exit must not reach into it."""
+    script = [sys.executable, "-c", SURVIVES_ITS_THREAD, str(vehicles)]
+    done = subprocess.run(script, capture_output=True, text=True, timeout=300)
     assert done.returncode == 0, (done.returncode, done.stderr[-2000:])  # -11: a segmentation fault
     assert done.stdout.strip() == "ok"
 

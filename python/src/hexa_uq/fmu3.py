@@ -102,15 +102,8 @@ class Fmu3:
         return True
 
     def free(self) -> None:
-        """fmi3FreeInstance, leaving the shared library loaded (FMPy's
-        `freeInstance` also unloads it). The ensemble's binary leaves
-        thread-local destructors on the thread that stepped it (its lane
-        groups run on scoped threads); if the library is unloaded and that
-        thread then exits, as a Dask worker's executor thread does at
-        shutdown, the process dies of a segmentation fault (seen with FMPy's
-        `freeInstance`; `tests/python/test_uq_study.py` guards this path). A
-        loaded library costs nothing more: the next instance maps the same file."""
-        self.slave.fmi3FreeInstance(self.slave.component)
+        """FMPy's `freeInstance`: fmi3FreeInstance, then the library unloaded."""
+        self.slave.freeInstance()
 
 
 def value_references(vrs: list[int]) -> ctypes.Array[c_uint]:

@@ -56,14 +56,16 @@ struct Saved {
     legs: MissionLegs,
     ambients: Vec<Ambient>,
     start_time_s: f64,
-    dynamics: EnsembleDynamics,
+    /// None while `N` was changed in Configuration Mode and the ensemble not
+    /// yet rebuilt for it (before initialization, which rebuilds it anyway).
+    dynamics: Option<EnsembleDynamics>,
 }
 
 impl From<EnsembleFmu> for Saved {
     fn from(m: EnsembleFmu) -> Self {
         Self {
             start_time_s: m.running.start_time_s(),
-            dynamics: m.running.dynamics(),
+            dynamics: (m.running.len() == m.ambients.len()).then(|| m.running.dynamics()),
             config: m.config,
             legs: m.legs,
             ambients: m.ambients,
@@ -83,7 +85,9 @@ impl TryFrom<Saved> for EnsembleFmu {
         }
         let mut running =
             Ensemble::new_at(&saved.config, &saved.ambients, saved.start_time_s).map_err(|e| e.to_string())?;
-        running.adopt(&saved.dynamics)?;
+        if let Some(dynamics) = &saved.dynamics {
+            running.adopt(dynamics)?;
+        }
         Ok(Self {
             config: saved.config,
             legs: saved.legs,
