@@ -196,6 +196,11 @@ bench-fmpy: bench-fmus venv
 bench-ensemble:
 	$(CARGO) bench --locked --bench ensemble
 
+## bench-uq: wall time of the default studies (closed loop, co-simulation, ensemble), FMPy's
+## per-step overhead, a profile of the client side (not part of test).
+bench-uq: fmus venv
+	$(PYTHON) python/benchmarks/bench_uq.py
+
 ## instructions: the deterministic benchmark, instruction counts under callgrind (not part of test).
 instructions:
 	tools/instruction_count.sh

@@ -51,18 +51,23 @@ struct Instance {
     vrs: std::collections::HashMap<String, u32>,
 }
 
-fn instantiate<M: Model>(name: &str) -> Instance {
-    let table = M::build_table().unwrap();
-    let guid = CString::new(Fmi2Description::of::<M>(&table).unwrap().guid).unwrap();
+/// The callbacks of every instance: [`record`] as the logger.
+fn callbacks() -> Fmi2CallbackFunctions {
     // SAFETY: see `record`: same registers for the fixed arguments.
     let logger: Fmi2CallbackLogger = unsafe { std::mem::transmute(record as extern "C" fn(_, _, _, _, _)) };
-    let functions = Fmi2CallbackFunctions {
+    Fmi2CallbackFunctions {
         logger: Some(logger),
         allocate_memory: None,
         free_memory: None,
         step_finished: None,
         component_environment: std::ptr::null_mut(),
-    };
+    }
+}
+
+fn instantiate<M: Model>(name: &str) -> Instance {
+    let table = M::build_table().unwrap();
+    let guid = CString::new(Fmi2Description::of::<M>(&table).unwrap().guid).unwrap();
+    let functions = callbacks();
     let c_name = CString::new(name).unwrap();
     // SAFETY: valid strings and callbacks; `functions` outlives the call (the FMU copies what it keeps).
     let c = unsafe {
@@ -450,6 +455,33 @@ fn regression_10_fmu_states_are_owned_and_freed_by_their_instance() {
         growth < 10.0,
         "resident memory grew by {growth:.1} MB over three rounds of 3000 unfreed states"
     );
+}
+
+#[test]
+fn regression_10_an_empty_instance_name_is_refused() {
+    let table = PlantFmu::build_table().unwrap();
+    let guid = CString::new(Fmi2Description::of::<PlantFmu>(&table).unwrap().guid).unwrap();
+    let functions = callbacks();
+    // SAFETY: valid strings and callbacks; FMI 2.0 requires a non-empty name.
+    let c = unsafe {
+        fmi2Instantiate(
+            c"".as_ptr(),
+            FMI2_CO_SIMULATION,
+            guid.as_ptr(),
+            std::ptr::null(),
+            &functions,
+            0,
+            0,
+        )
+    };
+    assert!(c.is_null(), "an instance with an empty name");
+    assert!(
+        has(&messages_of(""), &["instanceName is empty"]),
+        "{:?}",
+        messages_of("")
+    );
+    // The same call with a name succeeds: the name alone was refused.
+    drop(instantiate::<PlantFmu>("named"));
 }
 
 /// Deserializes `bytes` and sets the state on `fmu`; the status of the

@@ -6,6 +6,7 @@ use crate::control::{ControllerOutput, Leg, Mission, Reference};
 use crate::fmi::core::{RealAttrs, Refs, TableBuilder, Variability};
 use crate::params::{Ambient, ControllerParams, VehicleParams};
 use crate::physics::{Plant, PlantInput, PlantState};
+use crate::sim::ClosedLoopConfig;
 
 /// Accessor pair into a model's sub-structure.
 pub type Field<M, T> = (fn(&M) -> &T, fn(&mut M) -> &mut T);
@@ -706,5 +707,50 @@ pub fn disturbance_inputs<M: 'static>(b: &mut TableBuilder<M>, f: Field<M, Plant
         "External disturbance torque T_d in S_B (17)",
         move |m, i| get(m).disturbance_torque_b_n_m[i],
         move |m, i, x| get_mut(m).disturbance_torque_b_n_m[i] = x,
+    );
+}
+
+/// Declared range of the controller period `Ts`, s: from 10 us to 100 ms
+/// (above about 9 ms the sampled loop goes unstable, which a user may want to see).
+pub const CONTROLLER_PERIOD_RANGE_S: (f64, f64) = (1e-5, 0.1);
+
+/// A model that flies closed loops of one [`ClosedLoopConfig`] and its
+/// mission legs (`HexaAirship`, `HexaAirshipEnsemble`).
+pub trait FliesClosedLoop: 'static {
+    /// The loop's configuration.
+    fn config(&self) -> &ClosedLoopConfig;
+    /// The same, to change.
+    fn config_mut(&mut self) -> &mut ClosedLoopConfig;
+    /// The mission legs as set (`mission`).
+    fn legs(&self) -> &MissionLegs;
+    /// The same, to change.
+    fn legs_mut(&mut self) -> &mut MissionLegs;
+}
+
+/// The parameters every closed loop declares, in this order: Table 1,
+/// Table 2, the mission's start, `mission`, `h` and `Ts`.
+pub fn closed_loop_parameters<M: FliesClosedLoop>(b: &mut TableBuilder<M>) {
+    vehicle_parameters(b, (|m| &m.config().vehicle, |m| &mut m.config_mut().vehicle));
+    controller_parameters(b, (|m| &m.config().controller, |m| &mut m.config_mut().controller));
+    mission_parameters(b, (|m| &m.config().mission, |m| &mut m.config_mut().mission));
+    mission_legs_parameter(b, (|m| m.legs(), |m| m.legs_mut()));
+    integration_step_parameter(
+        b,
+        (
+            |m| &m.config().integration_step_s,
+            |m| &mut m.config_mut().integration_step_s,
+        ),
+    );
+    b.parameter(
+        "Ts",
+        &[1e-3],
+        Variability::Fixed,
+        RealAttrs::unit("s")
+            .display("ms")
+            .min(CONTROLLER_PERIOD_RANGE_S.0)
+            .max(CONTROLLER_PERIOD_RANGE_S.1),
+        "Controller sample period Ts, on its own grid whatever the communication step; the sampled loop is stable only below about 9 ms (docs/model.md section 7)",
+        |m, _| m.config().controller_period_s,
+        |m, _, x| m.config_mut().controller_period_s = x,
     );
 }

@@ -3,22 +3,15 @@
 
 use super::attitude_outputs::AttitudeOutputs;
 use super::blocks::{
-    MissionLegs, ambient_parameters, check_integration_step, check_restored_state, check_state, command_outputs,
-    controller_parameters, disturbance_inputs, integration_step_parameter, mission_legs_parameter, mission_parameters,
-    plant_outputs, reference_outputs, vehicle_parameters,
+    FliesClosedLoop, MissionLegs, ambient_parameters, check_integration_step, check_restored_state, check_state,
+    closed_loop_parameters, command_outputs, disturbance_inputs, plant_outputs, reference_outputs,
 };
 use crate::control::Mission;
-use crate::fmi::core::{
-    CoSimulation, DefaultExperiment, Model, Outcome, RealAttrs, StepError, TableBuilder, Variability, VariableTable,
-};
+use crate::fmi::core::{CoSimulation, DefaultExperiment, Model, Outcome, StepError, TableBuilder, VariableTable};
 use crate::params::Ambient;
 use crate::physics::PlantInput;
 use crate::sim::{ClosedLoop, ClosedLoopConfig, SimError};
 use serde::{Deserialize, Serialize};
-
-/// Declared range of the controller period `Ts`, s: from 10 us to 100 ms
-/// (above about 9 ms the sampled loop goes unstable, which a user may want to see).
-const CONTROLLER_PERIOD_RANGE_S: (f64, f64) = (1e-5, 0.1);
 
 /// The closed-loop FMU's data.
 #[derive(Clone, Serialize, Deserialize)]
@@ -34,6 +27,21 @@ pub struct ClosedLoopFmu {
     attitude: AttitudeOutputs,
 }
 
+impl FliesClosedLoop for ClosedLoopFmu {
+    fn config(&self) -> &ClosedLoopConfig {
+        &self.config
+    }
+    fn config_mut(&mut self) -> &mut ClosedLoopConfig {
+        &mut self.config
+    }
+    fn legs(&self) -> &MissionLegs {
+        &self.legs
+    }
+    fn legs_mut(&mut self) -> &mut MissionLegs {
+        &mut self.legs
+    }
+}
+
 impl Model for ClosedLoopFmu {
     const IDENTIFIER: &'static str = "HexaAirship";
     const DESCRIPTION: &'static str =
@@ -47,26 +55,7 @@ impl Model for ClosedLoopFmu {
         disturbance_inputs(&mut b, (|m| &m.disturbance, |m| &mut m.disturbance));
         b.depends(&outputs, &[]);
         ambient_parameters(&mut b, (|m| &m.ambient, |m| &mut m.ambient));
-        vehicle_parameters(&mut b, (|m| &m.config.vehicle, |m| &mut m.config.vehicle));
-        controller_parameters(&mut b, (|m| &m.config.controller, |m| &mut m.config.controller));
-        mission_parameters(&mut b, (|m| &m.config.mission, |m| &mut m.config.mission));
-        mission_legs_parameter(&mut b, (|m| &m.legs, |m| &mut m.legs));
-        integration_step_parameter(
-            &mut b,
-            (|m| &m.config.integration_step_s, |m| &mut m.config.integration_step_s),
-        );
-        b.parameter(
-            "Ts",
-            &[1e-3],
-            Variability::Fixed,
-            RealAttrs::unit("s")
-                .display("ms")
-                .min(CONTROLLER_PERIOD_RANGE_S.0)
-                .max(CONTROLLER_PERIOD_RANGE_S.1),
-            "Controller sample period Ts, on its own grid whatever the communication step; the sampled loop is stable only below about 9 ms (docs/model.md section 7)",
-            |m, _| m.config.controller_period_s,
-            |m, _, x| m.config.controller_period_s = x,
-        );
+        closed_loop_parameters(&mut b);
         // The plant part starts as the plant FMU does; the commands depend on everything.
         super::plant::declare_initial_dependencies(&mut b);
         b.build()

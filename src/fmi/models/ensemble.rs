@@ -18,8 +18,8 @@
 //! naming it; the others fly on, their bits unchanged.
 
 use super::blocks::{
-    MissionLegs, PRESSURE_RANGE_PA, TEMPERATURE_RANGE_K, check_integration_step, check_restored_state, check_state,
-    controller_parameters, integration_step_parameter, mission_legs_parameter, mission_parameters, vehicle_parameters,
+    FliesClosedLoop, MissionLegs, PRESSURE_RANGE_PA, TEMPERATURE_RANGE_K, check_integration_step, check_restored_state,
+    check_state, closed_loop_parameters,
 };
 use crate::control::{ControllerOutput, Mission};
 use crate::fmi::core::{
@@ -34,8 +34,6 @@ use serde::{Deserialize, Serialize};
 pub const VEHICLE_COUNT_RANGE: (u64, u64) = (1, 100_000);
 /// Start value of `N`: one lane group.
 pub const VEHICLE_COUNT_START: u64 = 8;
-/// Declared range of the controller period `Ts`, s (as `HexaAirship`'s).
-const CONTROLLER_PERIOD_RANGE_S: (f64, f64) = (1e-5, 0.1);
 
 /// The ensemble FMU's data. Its saved form (a private `Saved`) holds the parameters
 /// and the ensemble's [`EnsembleDynamics`]; the ensemble is rebuilt from them.
@@ -255,26 +253,22 @@ fn declare(b: &mut TableBuilder<EnsembleFmu>) {
             },
         ),
     );
-    vehicle_parameters(b, (|m| &m.config.vehicle, |m| &mut m.config.vehicle));
-    controller_parameters(b, (|m| &m.config.controller, |m| &mut m.config.controller));
-    mission_parameters(b, (|m| &m.config.mission, |m| &mut m.config.mission));
-    mission_legs_parameter(b, (|m| &m.legs, |m| &mut m.legs));
-    integration_step_parameter(
-        b,
-        (|m| &m.config.integration_step_s, |m| &mut m.config.integration_step_s),
-    );
-    b.parameter(
-        "Ts",
-        &[1e-3],
-        Variability::Fixed,
-        RealAttrs::unit("s")
-            .display("ms")
-            .min(CONTROLLER_PERIOD_RANGE_S.0)
-            .max(CONTROLLER_PERIOD_RANGE_S.1),
-        "Controller sample period Ts, on its own grid whatever the communication step; the sampled loop is stable only below about 9 ms (docs/model.md section 7)",
-        |m, _| m.config.controller_period_s,
-        |m, _, x| m.config.controller_period_s = x,
-    );
+    closed_loop_parameters(b);
+}
+
+impl FliesClosedLoop for EnsembleFmu {
+    fn config(&self) -> &ClosedLoopConfig {
+        &self.config
+    }
+    fn config_mut(&mut self) -> &mut ClosedLoopConfig {
+        &mut self.config
+    }
+    fn legs(&self) -> &MissionLegs {
+        &self.legs
+    }
+    fn legs_mut(&mut self) -> &mut MissionLegs {
+        &mut self.legs
+    }
 }
 
 impl Model for EnsembleFmu {
