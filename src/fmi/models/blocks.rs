@@ -3,7 +3,7 @@
 
 use super::attitude_outputs::AttitudeOutputs;
 use crate::control::{ControllerOutput, Leg, Mission, Reference};
-use crate::fmi::core::{RealAttrs, Refs, TableBuilder, Variability};
+use crate::fmi::core::{DefaultExperiment, RealAttrs, Refs, TableBuilder, Variability};
 use crate::params::{Ambient, ControllerParams, VehicleParams};
 use crate::physics::{Plant, PlantInput, PlantState};
 use crate::sim::ClosedLoopConfig;
@@ -753,4 +753,15 @@ pub fn closed_loop_parameters<M: FliesClosedLoop>(b: &mut TableBuilder<M>) {
         |m, _| m.config().controller_period_s,
         |m, _, x| m.config_mut().controller_period_s = x,
     );
+}
+
+/// The default experiment of every model: the nominal mission from 0 s to
+/// its end, at a communication step of `step_size_s`, so that a tool which
+/// inherits it (a container of the pair, `fmpy simulate`) flies it all.
+pub fn whole_mission_experiment(step_size_s: f64) -> DefaultExperiment {
+    DefaultExperiment {
+        start_time_s: 0.0,
+        stop_time_s: Mission::default().duration_s(),
+        step_size_s,
+    }
 }

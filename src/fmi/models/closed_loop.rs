@@ -6,7 +6,6 @@ use super::blocks::{
     FliesClosedLoop, MissionLegs, ambient_parameters, check_integration_step, check_restored_state, check_state,
     closed_loop_parameters, command_outputs, disturbance_inputs, plant_outputs, reference_outputs,
 };
-use crate::control::Mission;
 use crate::fmi::core::{CoSimulation, DefaultExperiment, Model, Outcome, StepError, TableBuilder, VariableTable};
 use crate::params::Ambient;
 use crate::physics::PlantInput;
@@ -62,11 +61,7 @@ impl Model for ClosedLoopFmu {
     }
 
     fn default_experiment() -> DefaultExperiment {
-        DefaultExperiment {
-            start_time_s: 0.0,
-            stop_time_s: Mission::default().duration_s(),
-            step_size_s: 0.01,
-        }
+        super::blocks::whole_mission_experiment(0.01)
     }
 
     fn new() -> Result<Self, String> {

@@ -162,11 +162,7 @@ impl Model for ControllerFmu {
     }
 
     fn default_experiment() -> DefaultExperiment {
-        DefaultExperiment {
-            start_time_s: 0.0,
-            stop_time_s: Mission::default().duration_s(),
-            step_size_s: NOMINAL_PERIOD_S,
-        }
+        super::blocks::whole_mission_experiment(NOMINAL_PERIOD_S)
     }
 
     fn new() -> Result<Self, String> {

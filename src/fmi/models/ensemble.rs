@@ -21,7 +21,7 @@ use super::blocks::{
     FliesClosedLoop, MissionLegs, PRESSURE_RANGE_PA, TEMPERATURE_RANGE_K, check_integration_step, check_restored_state,
     check_state, closed_loop_parameters,
 };
-use crate::control::{ControllerOutput, Mission};
+use crate::control::ControllerOutput;
 use crate::fmi::core::{
     CoSimulation, DefaultExperiment, Model, Outcome, RealAttrs, StepError, TableBuilder, Variability, VariableTable,
 };
@@ -282,11 +282,7 @@ impl Model for EnsembleFmu {
     }
 
     fn default_experiment() -> DefaultExperiment {
-        DefaultExperiment {
-            start_time_s: 0.0,
-            stop_time_s: Mission::default().duration_s(),
-            step_size_s: 0.01,
-        }
+        super::blocks::whole_mission_experiment(0.01)
     }
 
     fn new() -> Result<Self, String> {

@@ -57,12 +57,7 @@ impl Model for PassThroughFmu {
     }
 
     fn default_experiment() -> DefaultExperiment {
-        // HexaAirship's default experiment: the 150 s mission at 0.01 s.
-        DefaultExperiment {
-            start_time_s: 0.0,
-            stop_time_s: 150.0,
-            step_size_s: 0.01,
-        }
+        super::blocks::whole_mission_experiment(0.01)
     }
 
     fn new() -> Result<Self, String> {

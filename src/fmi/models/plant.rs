@@ -203,13 +203,7 @@ impl Model for PlantFmu {
     }
 
     fn default_experiment() -> DefaultExperiment {
-        // The nominal mission's length, as for the other two models, so that a
-        // tool that inherits it (e.g. a container of the pair) flies it all.
-        DefaultExperiment {
-            start_time_s: 0.0,
-            stop_time_s: Mission::default().duration_s(),
-            step_size_s: 1e-3,
-        }
+        super::blocks::whole_mission_experiment(1e-3)
     }
 
     fn new() -> Result<Self, String> {
