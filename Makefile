@@ -125,6 +125,7 @@ python-lint: venv
 	$(RUFF) check --config python/pyproject.toml python tests/python tools
 	$(RUFF) format --check --config python/pyproject.toml python tests/python tools
 	cd python && ../$(MYPY)
+	$(MYPY) --config-file python/pyproject.toml tools
 	$(MYPY) --config-file python/pyproject.toml --no-warn-return-any --allow-untyped-calls tests/python
 	$(RUFF) format --check tests/importers
 	$(RUFF) check tests/importers

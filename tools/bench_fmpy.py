@@ -1,12 +1,16 @@
 """Wall-clock benchmark of an FMU in FMPy (`make bench-fmpy`; not a test).
 
 Times `fmpy.simulate_fmu` of the 150 s mission at a 0.01 s output interval
-(15 000 communication steps, every output recorded at each), reusing one
-instance (instantiated once, reset between runs) and the extracted FMU, so
-that only the run is timed, not unzipping, parsing or loading. It does the
-same for the HexaPassThrough baseline, which has as many outputs and no
-physics: its time per step is FMPy's cost with the FMI layer, and the
-difference is the airship model alone.
+(15 000 communication steps), reusing one instance (instantiated once, reset
+between runs) and the extracted FMU, so that only the run is timed, not
+unzipping, parsing or loading. It does the same for the HexaPassThrough
+baseline, which has as many outputs and no physics: its time per step is
+FMPy's cost with the FMI layer, and the difference is the airship model alone.
+
+Each FMU is timed three times over: recording every output (what
+`simulate_fmu` does by default), one output, and none (`output=[]`). The
+pass-through's rows are FMPy's own floor: what `simulate_fmu` costs on this
+machine for any FMU with that many recorded outputs.
 
     python tools/bench_fmpy.py AIRSHIP.fmu PASSTHROUGH.fmu [--runs N]
 
@@ -18,6 +22,7 @@ contention). The noise-free figures are the instruction counts of
 """
 
 import argparse
+import os
 import shutil
 import statistics
 import time
@@ -31,13 +36,14 @@ OUTPUT_INTERVAL_S = 0.01
 STEPS = round(STOP_TIME_S / OUTPUT_INTERVAL_S)
 
 
-def mission_times_s(fmu: Path, runs: int) -> list[tuple[float, float]]:
-    """(wall-clock, CPU) seconds of `runs` missions of one reused instance (after one warm-up run)."""
+def mission_times_s(fmu: Path, runs: int) -> dict[int, tuple[float, float]]:
+    """Median (wall-clock, CPU) seconds of a mission of one reused instance, by number of recorded outputs."""
     unzipdir = extract(str(fmu))
     try:
         description = read_model_description(unzipdir)
         if description.coSimulation is None:
             raise SystemExit(f"{fmu}: not a co-simulation FMU")
+        outputs = [v.name for v in description.modelVariables if v.causality == "output"]
         slave = FMU2Slave(
             guid=description.guid,
             unzipDirectory=unzipdir,
@@ -45,50 +51,66 @@ def mission_times_s(fmu: Path, runs: int) -> list[tuple[float, float]]:
             instanceName="bench",
         )
         slave.instantiate()
-        times: list[tuple[float, float]] = []
-        for run in range(runs + 1):
-            if run > 0:
+        medians: dict[int, tuple[float, float]] = {}
+        for recorded in (len(outputs), 1, 0):
+            times: list[tuple[float, float]] = []
+            for _ in range(runs + 1):  # the first run warms up
                 slave.reset()
-            start = (time.perf_counter(), time.process_time())
-            result = simulate_fmu(
-                unzipdir,
-                model_description=description,
-                fmu_instance=slave,
-                stop_time=STOP_TIME_S,
-                output_interval=OUTPUT_INTERVAL_S,
+                start = (time.perf_counter(), time.process_time())
+                result = simulate_fmu(
+                    unzipdir,
+                    model_description=description,
+                    fmu_instance=slave,
+                    stop_time=STOP_TIME_S,
+                    output_interval=OUTPUT_INTERVAL_S,
+                    output=outputs[:recorded],
+                )
+                times.append((time.perf_counter() - start[0], time.process_time() - start[1]))
+                if len(result) != STEPS + 1 or len(result.dtype.names) != recorded + 1:
+                    raise SystemExit(f"{fmu}: {len(result)} rows of {len(result.dtype.names)} columns recorded")
+            medians[recorded] = (
+                statistics.median(w for w, _ in times[1:]),
+                statistics.median(c for _, c in times[1:]),
             )
-            times.append((time.perf_counter() - start[0], time.process_time() - start[1]))
-            if len(result) != STEPS + 1:
-                raise SystemExit(f"{fmu}: {len(result)} rows recorded, {STEPS + 1} expected")
         slave.freeInstance()
     finally:
         shutil.rmtree(unzipdir, ignore_errors=True)
-    return times[1:]
+    return medians
 
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("airship", type=Path, help="HexaAirship.fmu (FMI 2.0)")
     parser.add_argument("pass_through", type=Path, help="HexaPassThrough.fmu (FMI 2.0)")
-    parser.add_argument("--runs", type=int, default=7, help="timed runs per FMU (medians reported)")
+    parser.add_argument(
+        "--runs",
+        type=int,
+        default=7,
+        help="timed runs per FMU and output count (medians reported)",
+    )
     args = parser.parse_args()
-    medians_s: dict[str, tuple[float, float]] = {}
-    for name, fmu in (("HexaAirship", args.airship), ("HexaPassThrough", args.pass_through)):
-        runs = mission_times_s(fmu, args.runs)
-        wall = statistics.median(w for w, _ in runs)
-        cpu = statistics.median(c for _, c in runs)
-        medians_s[name] = (wall, cpu)
-        print(
-            f"{name:16} simulate_fmu of the 150 s mission ({STEPS} steps), median of {args.runs}:"
-            f" wall {1e3 * wall:6.1f} ms (min {1e3 * min(w for w, _ in runs):.1f}), CPU {1e3 * cpu:6.1f} ms;"
-            f" per step wall {1e6 * wall / STEPS:5.2f} us, CPU {1e6 * cpu / STEPS:5.2f} us"
+    print(
+        f"load average {os.getloadavg()[0]:.2f};"
+        f" simulate_fmu of the 150 s mission ({STEPS} steps), median of {args.runs}"
+    )
+    by_fmu = {
+        name: mission_times_s(fmu, args.runs)
+        for name, fmu in (
+            ("HexaAirship", args.airship),
+            ("HexaPassThrough", args.pass_through),
         )
-    for i, clock in enumerate(("wall", "CPU")):
-        floor = medians_s["HexaPassThrough"][i]
-        model = medians_s["HexaAirship"][i] - floor
+    }
+    for name, medians in by_fmu.items():
+        for recorded, (wall, cpu) in medians.items():
+            print(
+                f"{name:16} {recorded:2} outputs recorded: wall {1e3 * wall:6.1f} ms, CPU {1e3 * cpu:6.1f} ms;"
+                f" per step CPU {1e6 * cpu / STEPS:5.2f} us"
+            )
+    for recorded in by_fmu["HexaAirship"]:
+        model = by_fmu["HexaAirship"][recorded][1] - by_fmu["HexaPassThrough"][recorded][1]
         print(
-            f"{clock:4}: FMPy + FMI layer (the pass-through) {1e6 * floor / STEPS:5.2f} us per step;"
-            f" the airship model alone {1e3 * model:6.1f} ms per mission, {1e6 * model / STEPS:5.2f} us per step"
+            f"{recorded:2} outputs: the airship model alone (CPU, airship - pass-through)"
+            f" {1e3 * model:6.1f} ms per mission"
         )
 
 
