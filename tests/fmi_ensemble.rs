@@ -4,24 +4,11 @@
 //! whole call), each vehicle equal to a `HexaAirship` session at its ambient
 //! bit for bit, and a saved state that survives its byte form.
 
-use hexa_airship::fmi::core::{LogSink, Logger, Model, ModelState, Session, Status};
+use hexa_airship::fmi::core::{Model, ModelState, Session, Status};
 use hexa_airship::fmi::{ClosedLoopFmu, EnsembleFmu};
-use std::sync::{Arc, Mutex};
 
-type Messages = Arc<Mutex<Vec<String>>>;
-
-fn session<M: Model>() -> (Session<M>, Messages) {
-    let messages = Messages::default();
-    let seen = Arc::clone(&messages);
-    let sink: LogSink = Box::new(move |_, _, m| seen.lock().unwrap().push(m.to_owned()));
-    let table = Arc::new(M::build_table().unwrap());
-    let session = Session::<M>::new(table, Logger::new(Some(sink))).unwrap_or_else(|(_, m)| panic!("{m}"));
-    (session, messages)
-}
-
-fn vr<M: Model>(s: &Session<M>, name: &str) -> u32 {
-    s.table().value_reference(name).unwrap()
-}
+mod support;
+use support::{Messages, session, vr};
 
 fn said(messages: &Messages, words: &str) -> bool {
     messages.lock().unwrap().iter().any(|m| m.contains(words))

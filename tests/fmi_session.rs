@@ -2,24 +2,11 @@
 //! the order of set calls, rules checked at initialization, tunable batches
 //! that are applied whole or not at all, and one clock.
 
-use hexa_airship::fmi::core::{LogSink, Logger, Model, ModelState, Session, Status};
+use hexa_airship::fmi::core::{Model, ModelState, Session, Status};
 use hexa_airship::fmi::{ClosedLoopFmu, PlantFmu};
-use std::sync::{Arc, Mutex};
 
-type Messages = Arc<Mutex<Vec<String>>>;
-
-fn session<M: Model>() -> (Session<M>, Messages) {
-    let messages = Messages::default();
-    let seen = Arc::clone(&messages);
-    let sink: LogSink = Box::new(move |_, _, m| seen.lock().unwrap().push(m.to_owned()));
-    let table = Arc::new(M::build_table().unwrap());
-    let session = Session::<M>::new(table, Logger::new(Some(sink))).unwrap_or_else(|(_, m)| panic!("{m}"));
-    (session, messages)
-}
-
-fn vr<M: Model>(s: &Session<M>, name: &str) -> u32 {
-    s.table().value_reference(name).unwrap()
-}
+mod support;
+use support::{session, vr};
 
 fn get<M: Model>(s: &mut Session<M>, name: &str) -> f64 {
     let mut x = [0.0];
