@@ -220,13 +220,28 @@ impl LaneGroup {
 
     /// The finite-state check, the keep of a diverged lane's last state, and
     /// the new state of the others.
+    ///
+    /// The check is packed, as [`PlantState::is_finite`]: `0 x` is a zero for
+    /// a finite `x` and NaN for an infinite or NaN one, so the sum of `0 x`
+    /// over the state is zero in exactly the lanes whose state is finite (a
+    /// check: no result of the model is computed this way). When every lane flies and stays finite,
+    /// the whole state is taken as it is; otherwise lane by lane.
     #[inline(always)]
     fn accept(&mut self, new_state: &[L; STATE_DIM], time_s: f64) {
+        let poison = new_state.iter().fold(L::splat(0.0), |sum, x| sum + L::splat(0.0) * *x);
+        let flying = self.diverged_at_s.map(f64::is_nan);
+        let mut finite = [false; LANES];
+        for (lane, finite) in finite.iter_mut().enumerate() {
+            *finite = poison.lane(lane) == 0.0;
+        }
+        if flying == [true; LANES] && finite == [true; LANES] {
+            self.state = *new_state;
+            return;
+        }
         let mut take = [false; LANES];
         for (lane, take) in take.iter_mut().enumerate() {
-            let finite = new_state.iter().all(|x| x.lane(lane).is_finite());
-            if self.diverged_at_s[lane].is_nan() {
-                if finite {
+            if flying[lane] {
+                if finite[lane] {
                     *take = true;
                 } else {
                     self.diverged_at_s[lane] = time_s;
@@ -238,17 +253,22 @@ impl LaneGroup {
         }
     }
 
-    /// Holds `output` in the lanes that fly.
+    /// Holds `output` in the lanes that fly (all of it when every lane flies).
     #[inline(always)]
     fn commit(&mut self, output: &ControllerOutputOf<L>) {
         let flying = self.diverged_at_s.map(f64::is_nan);
-        let pick = |new: &L, old: &L| select(&flying, new, old);
         let held = &mut self.held;
-        held.rotor_speed_cmd_rad_s = array(|i| pick(&output.rotor_speed_cmd_rad_s[i], &held.rotor_speed_cmd_rad_s[i]));
-        held.force_cmd_g_n = array(|i| pick(&output.force_cmd_g_n[i], &held.force_cmd_g_n[i]));
-        held.force_magnitude_cmd_n = pick(&output.force_magnitude_cmd_n, &held.force_magnitude_cmd_n);
-        held.torque_cmd_b_n_m = array(|i| pick(&output.torque_cmd_b_n_m[i], &held.torque_cmd_b_n_m[i]));
-        held.attitude_cmd_rad = array(|i| pick(&output.attitude_cmd_rad[i], &held.attitude_cmd_rad[i]));
+        if flying == [true; LANES] {
+            *held = *output;
+        } else {
+            let pick = |new: &L, old: &L| select(&flying, new, old);
+            held.rotor_speed_cmd_rad_s =
+                array(|i| pick(&output.rotor_speed_cmd_rad_s[i], &held.rotor_speed_cmd_rad_s[i]));
+            held.force_cmd_g_n = array(|i| pick(&output.force_cmd_g_n[i], &held.force_cmd_g_n[i]));
+            held.force_magnitude_cmd_n = pick(&output.force_magnitude_cmd_n, &held.force_magnitude_cmd_n);
+            held.torque_cmd_b_n_m = array(|i| pick(&output.torque_cmd_b_n_m[i], &held.torque_cmd_b_n_m[i]));
+            held.attitude_cmd_rad = array(|i| pick(&output.attitude_cmd_rad[i], &held.attitude_cmd_rad[i]));
+        }
         self.previous_cmd_rad_s = held.rotor_speed_cmd_rad_s;
     }
 }
