@@ -14,6 +14,12 @@
 //! controller calls five of them per sample, the derivative none. No operation
 //! mixes lanes, so a lane that goes to NaN or infinity leaves the others'
 //! bits alone.
+//!
+//! The AVX2 lane kernel runs on `avx::AvxLanes` instead (x86-64 only): the
+//! same eight lanes in two AVX registers, each operation one AVX instruction
+//! per four lanes with the same IEEE 754 result (its documentation gives the
+//! instruction of each rule), because LLVM packs the lane loops of [`Lanes`]
+//! only in part.
 
 use std::ops::{Add, Div, Mul, Neg, Sub};
 
@@ -139,7 +145,8 @@ fn map_lanes<const W: usize>(a: &[f64; W], f: impl Fn(f64) -> f64) -> [f64; W] {
 
 /// `W` independent `f64`, one vehicle per lane (structure of arrays). The
 /// operations loop over the lanes, which the compiler turns into SIMD
-/// instructions of the width the enclosing function is compiled for.
+/// instructions of the width the enclosing function is compiled for where
+/// it packs them (not always: see `avx::AvxLanes`, the AVX2 kernel's type).
 #[derive(Debug, Clone, Copy, PartialEq)]
 #[repr(C, align(64))]
 pub struct Lanes<const W: usize>(pub [f64; W]);
@@ -222,6 +229,163 @@ impl<const W: usize> Real for Lanes<W> {
     }
 }
 
+/// Eight lanes held as two AVX registers of four `f64`: the number type of the
+/// AVX2 lane kernel ([`crate::sim::ensemble`]).
+///
+/// # Why a type of its own
+/// [`Lanes`] leaves the packing to LLVM, which does it only in part: the
+/// operations of one element of an array are packed (SLP vectoriser), but a
+/// loop over the elements of an array of [`Lanes`] (the RK4 combinations of
+/// [`crate::numerics::rk4::step_array`], the small arrays of the
+/// derivative) is often vectorised across the *elements* instead, each
+/// vector gathered lane by lane from elements 64 bytes apart and scattered
+/// back. Here every operation is one AVX instruction per half, so there is
+/// nothing left to (mis)vectorise.
+///
+/// # The same bits as `f64`
+/// `vaddpd`, `vsubpd`, `vmulpd`, `vdivpd` and `vsqrtpd` are the correctly
+/// rounded IEEE 754 operations of `+ - * /` and `sqrt`; negation flips the
+/// sign bit (`vxorpd` with `-0.0`), as `-x` does. `vmaxpd a, b` is `if a > b
+/// { a } else { b }` and `vminpd a, b` is `if a < b { a } else { b }` (the
+/// second operand when either is NaN or both are zeros): exactly
+/// [`Real::max_of`] and [`Real::min_of`]. [`Real::clamp_to`] is those two in
+/// its order (`max(lo, x)`, then `min(hi, .)`), and [`Real::saturate`] picks
+/// `lo` with an ordered `x < lo` mask over `min(hi, x)`. No fused
+/// multiply-add is used. [`Real::map`] and [`Real::zip_map`] apply the scalar
+/// function lane by lane. No operation mixes lanes.
+///
+/// # Safety of the AVX instructions
+/// Every operation executes AVX instructions. The type is private to the
+/// crate and only the AVX2 kernel (`run_chunk_avx2` of
+/// [`crate::sim::ensemble`], entered only after the processor was found to
+/// have AVX2 and FMA) and the tests (after the same check) make values of
+/// it; no other code may.
+#[cfg(target_arch = "x86_64")]
+#[allow(unsafe_code)] // the AVX intrinsics: see "Safety of the AVX instructions" above
+pub(crate) mod avx {
+    use super::{Lanes, Real};
+    use std::arch::x86_64::{
+        __m256d, _CMP_LT_OQ, _mm256_add_pd, _mm256_blendv_pd, _mm256_cmp_pd, _mm256_div_pd, _mm256_max_pd,
+        _mm256_min_pd, _mm256_mul_pd, _mm256_set1_pd, _mm256_sqrt_pd, _mm256_sub_pd, _mm256_xor_pd,
+    };
+    use std::ops::{Add, Div, Mul, Neg, Sub};
+
+    /// Lanes 0-3 and 4-7 (the layout of [`Lanes<8>`]).
+    #[derive(Debug, Clone, Copy)]
+    #[repr(C, align(64))]
+    pub(crate) struct AvxLanes(__m256d, __m256d);
+
+    impl AvxLanes {
+        /// The same eight lanes.
+        #[inline(always)]
+        pub(crate) fn from_lanes(x: Lanes<8>) -> Self {
+            // SAFETY: both types are 64 bytes of eight f64 in lane order
+            // (repr(C), align 64), and every bit pattern is valid for both.
+            unsafe { std::mem::transmute::<Lanes<8>, AvxLanes>(x) }
+        }
+
+        /// The same eight lanes.
+        #[inline(always)]
+        pub(crate) fn to_lanes(self) -> Lanes<8> {
+            // SAFETY: as in `from_lanes`.
+            unsafe { std::mem::transmute::<AvxLanes, Lanes<8>>(self) }
+        }
+    }
+
+    /// `f` of both halves; `$f` an AVX intrinsic.
+    macro_rules! halves {
+        ($f:ident($($x:expr),*)) => {{
+            // SAFETY: values of AvxLanes exist only where the processor has
+            // AVX2 (see the type's documentation).
+            unsafe {
+                AvxLanes($f($($x.0),*), $f($($x.1),*))
+            }
+        }};
+    }
+
+    macro_rules! avx_op {
+        ($trait:ident, $method:ident, $intrinsic:ident) => {
+            impl $trait for AvxLanes {
+                type Output = Self;
+                #[inline(always)]
+                fn $method(self, rhs: Self) -> Self {
+                    halves!($intrinsic(self, rhs))
+                }
+            }
+        };
+    }
+    avx_op!(Add, add, _mm256_add_pd);
+    avx_op!(Sub, sub, _mm256_sub_pd);
+    avx_op!(Mul, mul, _mm256_mul_pd);
+    avx_op!(Div, div, _mm256_div_pd);
+
+    impl Neg for AvxLanes {
+        type Output = Self;
+        #[inline(always)]
+        fn neg(self) -> Self {
+            let sign = Self::splat(-0.0);
+            halves!(_mm256_xor_pd(self, sign))
+        }
+    }
+
+    /// The ordered `x < lo` compare (false for NaN), as `f64`'s `<`.
+    #[inline(always)]
+    fn less_than(x: __m256d, lo: __m256d) -> __m256d {
+        // SAFETY: as in `halves`.
+        unsafe { _mm256_cmp_pd::<_CMP_LT_OQ>(x, lo) }
+    }
+
+    /// `if mask { a } else { b }` per lane.
+    #[inline(always)]
+    fn blend(b: __m256d, a: __m256d, mask: __m256d) -> __m256d {
+        // SAFETY: as in `halves`.
+        unsafe { _mm256_blendv_pd(b, a, mask) }
+    }
+
+    impl Real for AvxLanes {
+        #[inline(always)]
+        fn splat(x: f64) -> Self {
+            // SAFETY: as in `halves`.
+            unsafe { AvxLanes(_mm256_set1_pd(x), _mm256_set1_pd(x)) }
+        }
+        #[inline(always)]
+        fn sqrt(self) -> Self {
+            halves!(_mm256_sqrt_pd(self))
+        }
+        #[inline(always)]
+        fn map(self, f: impl Fn(f64) -> f64) -> Self {
+            Self::from_lanes(self.to_lanes().map(f))
+        }
+        #[inline(always)]
+        fn zip_map(self, other: Self, f: impl Fn(f64, f64) -> f64) -> Self {
+            Self::from_lanes(self.to_lanes().zip_map(other.to_lanes(), f))
+        }
+        #[inline(always)]
+        fn max_of(self, other: Self) -> Self {
+            halves!(_mm256_max_pd(self, other))
+        }
+        #[inline(always)]
+        fn min_of(self, other: Self) -> Self {
+            halves!(_mm256_min_pd(self, other))
+        }
+        #[inline(always)]
+        fn clamp_to(self, lo: Self, hi: Self) -> Self {
+            // `if x < lo { x = lo }` is `lo > x ? lo : x`, then `if x > hi
+            // { x = hi }` is `hi < x ? hi : x`.
+            hi.min_of(lo.max_of(self))
+        }
+        #[inline(always)]
+        fn saturate(self, lo: Self, hi: Self) -> Self {
+            // `x > hi ? hi : x`, then `lo` where `x < lo`.
+            let inner = hi.min_of(self);
+            AvxLanes(
+                blend(inner.0, lo.0, less_than(self.0, lo.0)),
+                blend(inner.1, lo.1, less_than(self.1, lo.1)),
+            )
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -255,6 +419,48 @@ mod tests {
         same(a.saturate(b, c), &|i| x(i).saturate(y(i), z(i)), "saturate");
         let (lo, hi) = (Lanes::splat(-1.0), Lanes::splat(2.0));
         same(a.clamp_to(lo, hi), &|i| x(i).clamp_to(-1.0, 2.0), "clamp");
+    }
+
+    #[cfg(target_arch = "x86_64")]
+    #[test]
+    fn every_avx_operation_is_the_scalar_one_in_each_lane() {
+        use super::avx::AvxLanes;
+        if !(is_x86_feature_detected!("avx2") && is_x86_feature_detected!("fma")) {
+            return;
+        }
+        let v = |shift: usize| AvxLanes::from_lanes(lanes(shift));
+        for (s0, s1, s2) in [(0, 3, 5), (1, 2, 6), (4, 7, 1), (5, 5, 5), (2, 6, 0)] {
+            let (a, b, c) = (v(s0), v(s1), v(s2));
+            let (x, y, z) = (lanes(s0), lanes(s1), lanes(s2));
+            let same = |got: AvxLanes, want: Lanes<8>, what: &str| {
+                for i in 0..8 {
+                    assert_eq!(
+                        got.to_lanes().lane(i).to_bits(),
+                        want.lane(i).to_bits(),
+                        "{what} lane {i}"
+                    );
+                }
+            };
+            same(a + b, x + y, "+");
+            same(a - b, x - y, "-");
+            same(a * b, x * y, "*");
+            same(a / b, x / y, "/");
+            same(-a, -x, "neg");
+            same(a.sqrt(), x.sqrt(), "sqrt");
+            same(a.map(f64::atan), x.map(f64::atan), "atan");
+            same(a.zip_map(b, f64::atan2), x.zip_map(y, f64::atan2), "atan2");
+            same(a.max_of(b), x.max_of(y), "max");
+            same(a.min_of(b), x.min_of(y), "min");
+            same(a.saturate(b, c), x.saturate(y, z), "saturate");
+            same(a.clamp_to(b, c), x.clamp_to(y, z), "clamp, any bounds");
+            let (lo, hi) = (AvxLanes::splat(-1.0), AvxLanes::splat(2.0));
+            same(
+                a.clamp_to(lo, hi),
+                x.clamp_to(Lanes::splat(-1.0), Lanes::splat(2.0)),
+                "clamp",
+            );
+            same(AvxLanes::splat(-0.0), Lanes::splat(-0.0), "splat");
+        }
     }
 
     #[test]

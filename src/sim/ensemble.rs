@@ -27,18 +27,26 @@
 //! widest the processor has at run time, [`InstructionSet::preferred`] (the
 //! default) the one measured fastest, and any supported one can be forced
 //! ([`Ensemble::set_instruction_set`]). Rust does not fuse `a b + c` on its
-//! own, so enabling FMA changes no result. On other architectures there is
-//! only the portable kernel.
+//! own, so enabling FMA changes no result. The AVX2 kernel flies each group
+//! in `AvxLanes` (the same lanes in AVX registers, every operation one packed
+//! instruction: [`crate::numerics::lanes`]), converted from and back to the
+//! stored [`Lanes`] bit for bit around each advance; the other kernels fly
+//! [`Lanes`] as stored. On other architectures there is only the portable
+//! kernel.
 
 use crate::control::{
     Controller, ControllerOutput, ControllerOutputOf, MeasurementOf, Reference, SampleGrid, Timeline,
 };
 use crate::frames::{Euler123, attitude_rows};
 use crate::numerics::is_close;
+#[cfg(target_arch = "x86_64")]
+use crate::numerics::lanes::avx::AvxLanes;
 use crate::numerics::lanes::{Lanes, Real, array};
 use crate::params::{Ambient, ParamError, check_positive};
 use crate::physics::coefficients::DerivativeCoefficients;
+use crate::physics::generalized_mass::BlockInverse;
 use crate::physics::plant::{HeldDerivative, advance_with};
+use crate::physics::rotors::HexagonEfforts;
 use crate::physics::{HeldInput, Plant, PlantState, STATE_DIM};
 use crate::sim::{ClosedLoopConfig, History, Sample, SimError};
 use nalgebra::{SVector, Vector3, Vector6};
@@ -199,15 +207,101 @@ struct Clock {
     reference: Reference,
 }
 
-/// [`LANES`] vehicles: their constants, states and controller memory.
+/// A number type a lane kernel runs on: [`Lanes`] (stored, and the kernels
+/// for the baseline and AVX-512) or, in the AVX2 kernel, the packed
+/// [`crate::numerics::lanes::avx::AvxLanes`]; both hold the same [`LANES`]
+/// lanes, converted bit for bit.
+trait KernelLanes: Real + std::fmt::Debug {
+    /// The same lanes as [`Lanes`].
+    fn to_lanes(self) -> L;
+    /// The same lanes from [`Lanes`].
+    fn from_lanes(x: L) -> Self;
+}
+
+impl KernelLanes for L {
+    #[inline(always)]
+    fn to_lanes(self) -> L {
+        self
+    }
+    #[inline(always)]
+    fn from_lanes(x: L) -> Self {
+        x
+    }
+}
+
+#[cfg(target_arch = "x86_64")]
+impl KernelLanes for AvxLanes {
+    #[inline(always)]
+    fn to_lanes(self) -> L {
+        AvxLanes::to_lanes(self)
+    }
+    #[inline(always)]
+    fn from_lanes(x: L) -> Self {
+        AvxLanes::from_lanes(x)
+    }
+}
+
+/// [`LANES`] vehicles: their constants, states and controller memory, in the
+/// lane type `T` ([`Lanes`] as stored; see [`KernelLanes`]).
 #[derive(Debug, Clone)]
-struct LaneGroup {
-    coefficients: DerivativeCoefficients<L>,
-    state: [L; STATE_DIM],
-    held: ControllerOutputOf<L>,
-    previous_cmd_rad_s: [L; 6],
+struct LaneGroup<T = L> {
+    coefficients: DerivativeCoefficients<T>,
+    state: [T; STATE_DIM],
+    held: ControllerOutputOf<T>,
+    previous_cmd_rad_s: [T; 6],
     /// NaN while flying, else the time of the last finite state, s.
     diverged_at_s: [f64; LANES],
+}
+
+impl<T: KernelLanes> LaneGroup<T> {
+    /// The same group in the lane type `S`, every value bit for bit.
+    #[inline(always)]
+    fn convert<S: KernelLanes>(&self) -> LaneGroup<S> {
+        let c = |x: &T| S::from_lanes(x.to_lanes());
+        let k = &self.coefficients;
+        let (e, m) = (&k.efforts, &k.inverse);
+        let held = &self.held;
+        LaneGroup {
+            coefficients: DerivativeCoefficients {
+                k_omega: c(&k.k_omega),
+                omega_max_rad_s: c(&k.omega_max_rad_s),
+                inverse_tau_omega_per_s: c(&k.inverse_tau_omega_per_s),
+                efforts: HexagonEfforts {
+                    thrust: c(&e.thrust),
+                    half_arm: c(&e.half_arm),
+                    arm: c(&e.arm),
+                    pitch_arm: c(&e.pitch_arm),
+                    yaw: c(&e.yaw),
+                },
+                rotor_inertia_kg_m2: c(&k.rotor_inertia_kg_m2),
+                inertia_kg_m2: array(|i| c(&k.inertia_kg_m2[i])),
+                net_lift_n: c(&k.net_lift_n),
+                restoring_n_m: c(&k.restoring_n_m),
+                m11: array(|i| c(&k.m11[i])),
+                m12_01: c(&k.m12_01),
+                m12_10: c(&k.m12_10),
+                m21_01: c(&k.m21_01),
+                m21_10: c(&k.m21_10),
+                m22: array(|i| c(&k.m22[i])),
+                inverse: BlockInverse {
+                    surge_pitch: [array(|j| c(&m.surge_pitch[0][j])), array(|j| c(&m.surge_pitch[1][j]))],
+                    sway_roll: [array(|j| c(&m.sway_roll[0][j])), array(|j| c(&m.sway_roll[1][j]))],
+                    heave: c(&m.heave),
+                    yaw: c(&m.yaw),
+                },
+            },
+            state: array(|i| c(&self.state[i])),
+            held: ControllerOutputOf {
+                rotor_speed_cmd_rad_s: array(|i| c(&held.rotor_speed_cmd_rad_s[i])),
+                force_cmd_g_n: array(|i| c(&held.force_cmd_g_n[i])),
+                force_magnitude_cmd_n: c(&held.force_magnitude_cmd_n),
+                torque_cmd_b_n_m: array(|i| c(&held.torque_cmd_b_n_m[i])),
+                attitude_cmd_rad: array(|i| c(&held.attitude_cmd_rad[i])),
+            },
+            previous_cmd_rad_s: array(|i| c(&self.previous_cmd_rad_s[i])),
+            diverged_at_s: self.diverged_at_s,
+        }
+    }
 }
 
 impl LaneGroup {
@@ -217,7 +311,9 @@ impl LaneGroup {
             vector: SVector::from(self.state.map(|x| x.lane(lane))),
         }
     }
+}
 
+impl<T: KernelLanes> LaneGroup<T> {
     /// The finite-state check, the keep of a diverged lane's last state, and
     /// the new state of the others.
     ///
@@ -227,8 +323,11 @@ impl LaneGroup {
     /// check: no result of the model is computed this way). When every lane flies and stays finite,
     /// the whole state is taken as it is; otherwise lane by lane.
     #[inline(always)]
-    fn accept(&mut self, new_state: &[L; STATE_DIM], time_s: f64) {
-        let poison = new_state.iter().fold(L::splat(0.0), |sum, x| sum + L::splat(0.0) * *x);
+    fn accept(&mut self, new_state: &[T; STATE_DIM], time_s: f64) {
+        let poison = new_state
+            .iter()
+            .fold(T::splat(0.0), |sum, x| sum + T::splat(0.0) * *x)
+            .to_lanes();
         let flying = self.diverged_at_s.map(f64::is_nan);
         let mut finite = [false; LANES];
         for (lane, finite) in finite.iter_mut().enumerate() {
@@ -255,13 +354,13 @@ impl LaneGroup {
 
     /// Holds `output` in the lanes that fly (all of it when every lane flies).
     #[inline(always)]
-    fn commit(&mut self, output: &ControllerOutputOf<L>) {
+    fn commit(&mut self, output: &ControllerOutputOf<T>) {
         let flying = self.diverged_at_s.map(f64::is_nan);
         let held = &mut self.held;
         if flying == [true; LANES] {
             *held = *output;
         } else {
-            let pick = |new: &L, old: &L| select(&flying, new, old);
+            let pick = |new: &T, old: &T| select(&flying, new, old);
             held.rotor_speed_cmd_rad_s =
                 array(|i| pick(&output.rotor_speed_cmd_rad_s[i], &held.rotor_speed_cmd_rad_s[i]));
             held.force_cmd_g_n = array(|i| pick(&output.force_cmd_g_n[i], &held.force_cmd_g_n[i]));
@@ -275,8 +374,9 @@ impl LaneGroup {
 
 /// `new` in the lanes where `take`, `old` elsewhere.
 #[inline(always)]
-fn select(take: &[bool; LANES], new: &L, old: &L) -> L {
-    Lanes::from_fn(|i| if take[i] { new.lane(i) } else { old.lane(i) })
+fn select<T: KernelLanes>(take: &[bool; LANES], new: &T, old: &T) -> T {
+    let (new, old) = (new.to_lanes(), old.to_lanes());
+    T::from_lanes(Lanes::from_fn(|i| if take[i] { new.lane(i) } else { old.lane(i) }))
 }
 
 /// N closed loops at N ambient conditions, advanced together.
@@ -763,11 +863,20 @@ fn run_chunk_avx512(groups: &mut [LaneGroup], shared: &Shared, start: Clock, t_e
     integrate_chunk(groups, shared, start, t_end_s)
 }
 
-/// The kernel for AVX2 with FMA.
+/// The kernel for AVX2 with FMA: each group converted to the packed
+/// [`AvxLanes`] (every operation one AVX instruction per four lanes, see
+/// its documentation), flown, and converted back, bit for bit.
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2,fma")]
 fn run_chunk_avx2(groups: &mut [LaneGroup], shared: &Shared, start: Clock, t_end_s: f64) -> Clock {
-    integrate_chunk(groups, shared, start, t_end_s)
+    let mut clock = start;
+    for group in groups {
+        clock = start;
+        let mut packed: LaneGroup<AvxLanes> = group.convert();
+        integrate_group(&mut packed, shared, &mut clock, t_end_s);
+        *group = packed.convert();
+    }
+    clock
 }
 
 /// The kernel for the target's baseline.
@@ -789,8 +898,8 @@ fn integrate_chunk(groups: &mut [LaneGroup], shared: &Shared, start: Clock, t_en
 /// `ClosedLoop::integrate_to` for a lane group: segments between samples,
 /// each advanced with RK4 under the held commands, then the sample if due.
 #[inline(always)]
-fn integrate_group(group: &mut LaneGroup, shared: &Shared, clock: &mut Clock, t_end_s: f64) {
-    let no_disturbance = [L::splat(0.0); 3];
+fn integrate_group<T: KernelLanes>(group: &mut LaneGroup<T>, shared: &Shared, clock: &mut Clock, t_end_s: f64) {
+    let no_disturbance = [T::splat(0.0); 3];
     while clock.time_s < t_end_s {
         let next = clock.grid.next_sample_time_s();
         let segment_end = if next < t_end_s && !is_close(next, t_end_s) {
@@ -817,7 +926,7 @@ fn integrate_group(group: &mut LaneGroup, shared: &Shared, clock: &mut Clock, t_
 
 /// `ClosedLoop::sample_if_due` for a lane group.
 #[inline(always)]
-fn sample_if_due(group: &mut LaneGroup, shared: &Shared, clock: &mut Clock) {
+fn sample_if_due<T: KernelLanes>(group: &mut LaneGroup<T>, shared: &Shared, clock: &mut Clock) {
     if clock.grid.is_due(clock.time_s) {
         let t_k = clock.grid.next_sample_time_s();
         let reference = shared.timeline.reference(t_k - shared.start_time_s);
