@@ -45,13 +45,19 @@ impl PositionLaw {
     ) -> [R; 3] {
         let m = R::splat(self.mass_kg);
         let (k1, k2): ([R; 3], [R; 3]) = (splat_array(&self.k1), splat_array(&self.k2));
-        let error = |i: usize| R::splat(reference_m[i]) - position_m[i];
-        let gain = |i: usize| k1[i] * error(i) * m - k2[i] * velocity_m_s[i] * m;
+        // Written out, not as closures: a closure that LLVM leaves out of
+        // line is compiled for the baseline instruction set, and in the AVX2
+        // lane kernel its packed operations became calls (callgrind).
+        let (r, v) = (reference_m, velocity_m_s);
+        let error = [
+            R::splat(r[0]) - position_m[0],
+            R::splat(r[1]) - position_m[1],
+            R::splat(r[2]) - position_m[2],
+        ];
         [
-            gain(0),
-            gain(1),
-            R::splat(self.mass_kg * self.gravity_m_s2 - self.lift_n) + k1[2] * error(2) * m
-                - k2[2] * velocity_m_s[2] * m,
+            k1[0] * error[0] * m - k2[0] * v[0] * m,
+            k1[1] * error[1] * m - k2[1] * v[1] * m,
+            R::splat(self.mass_kg * self.gravity_m_s2 - self.lift_n) + k1[2] * error[2] * m - k2[2] * v[2] * m,
         ]
     }
 
