@@ -510,11 +510,13 @@ impl Ensemble {
         self.instruction_set = isa;
         Ok(())
     }
-    /// Threads the lane groups are spread over (at most one per group).
+    /// The most threads the lane groups are spread over (at most one per
+    /// group, and a call of [`Self::advance_to`] too short to pay for a
+    /// thread uses fewer: see `threads_worth_starting`).
     pub fn threads(&self) -> usize {
         self.threads
     }
-    /// Spreads the lane groups over `threads` (>= 1) threads.
+    /// Spreads the lane groups over at most `threads` (>= 1) threads.
     pub fn set_threads(&mut self, threads: usize) {
         self.threads = threads.max(1);
     }
@@ -754,7 +756,9 @@ impl Ensemble {
             });
         }
         let (shared, start, isa) = (&self.shared, self.clock, self.instruction_set);
-        let per_thread = self.groups.len().div_ceil(self.threads);
+        let steps = ((t_end_s - start.time_s) / shared.h_s).ceil() as usize; // saturating
+        let threads = threads_worth_starting(self.groups.len(), steps, self.threads);
+        let per_thread = self.groups.len().div_ceil(threads);
         self.clock = if per_thread >= self.groups.len() {
             // One chunk: flown on the caller's thread, no thread involved.
             run_chunk(isa, &mut self.groups, shared, start, t_end_s)
@@ -763,6 +767,25 @@ impl Ensemble {
         };
         Ok(())
     }
+}
+
+/// The least work, in lane-group steps (one RK4 step of `h` of eight
+/// vehicles with their controller samples), worth a thread of its own.
+/// Measured on the 2-core development machine with
+/// `examples/ensemble_fmu_rate` at 0.01 s communication steps (10 steps of
+/// 1 ms per call): a second thread lost below about 80 group steps per call
+/// (4 groups: 20 against 29.5 missions/s on one thread), broke even at 80
+/// and won from 100 (10 groups: 34 against 29.6); 48 keeps every call that
+/// loses on one thread.
+const MIN_GROUP_STEPS_PER_THREAD: usize = 48;
+
+/// How many of `threads` a call of `steps` steps of `groups` lane groups
+/// uses: each gets at least [`MIN_GROUP_STEPS_PER_THREAD`] of the work, and
+/// one thread is always used. The result does not depend on it: each lane is
+/// the scalar run, bit for bit, however the groups are shared out.
+fn threads_worth_starting(groups: usize, steps: usize, threads: usize) -> usize {
+    let work = groups.saturating_mul(steps);
+    threads.min(work / MIN_GROUP_STEPS_PER_THREAD).max(1)
 }
 
 /// Flies `groups` in chunks of `per_thread`: the first on this thread, each
@@ -943,5 +966,44 @@ fn sample_if_due<T: KernelLanes>(group: &mut LaneGroup<T>, shared: &Shared, cloc
         group.commit(&output);
         clock.grid.commit();
         clock.reference = reference;
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::{MIN_GROUP_STEPS_PER_THREAD, threads_worth_starting};
+
+    #[test]
+    fn a_call_too_short_for_two_threads_stays_on_one() {
+        // 0.01 s of 1 ms steps for 32 vehicles: 4 groups x 10 steps.
+        assert_eq!(threads_worth_starting(4, 10, 2), 1);
+        assert_eq!(threads_worth_starting(0, 0, 4), 1);
+        assert_eq!(threads_worth_starting(100, 0, 4), 1);
+    }
+
+    #[test]
+    fn a_long_call_uses_every_thread_and_saturates() {
+        assert_eq!(threads_worth_starting(10, 10, 2), 2);
+        assert_eq!(threads_worth_starting(3, 300, 5), 5);
+        assert_eq!(threads_worth_starting(usize::MAX, usize::MAX, 7), 7);
+    }
+
+    #[test]
+    fn every_thread_started_gets_the_least_work_and_no_more_are_left_idle() {
+        for groups in 0..24 {
+            for steps in 0..120 {
+                for threads in 1..9 {
+                    let used = threads_worth_starting(groups, steps, threads);
+                    let work = groups * steps;
+                    assert!((1..=threads).contains(&used));
+                    if used > 1 {
+                        assert!(work / used >= MIN_GROUP_STEPS_PER_THREAD);
+                    }
+                    if used < threads {
+                        assert!(work < (used + 1) * MIN_GROUP_STEPS_PER_THREAD);
+                    }
+                }
+            }
+        }
     }
 }
