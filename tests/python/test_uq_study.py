@@ -150,12 +150,12 @@ SURVIVES_ITS_THREAD = """
 import sys
 from concurrent.futures import ThreadPoolExecutor
 from hexa_uq.ensemble import EnsembleRunner
-from hexa_uq.flight import Ambient, RunSettings, Sample
+from hexa_uq.flight import Ambient, RunSettings, Sample, Timing
 from hexa_uq.fmu import CLOSED_LOOP, ENSEMBLE, FmuArchive, fmu_path
 from hexa_uq.signals import STUDY
 
 fmus = {m: FmuArchive(fmu_path(m)) for m in (ENSEMBLE, CLOSED_LOOP)}
-runner = EnsembleRunner(fmus, RunSettings("ensemble", STUDY))
+runner = EnsembleRunner(fmus, RunSettings("ensemble", STUDY, Timing(stop_s=15.0)))  # 1500 steps
 pool = ThreadPoolExecutor(1)  # a Dask worker's executor thread
 samples = [Sample(i, Ambient(290.0, 95000.0 + 10.0 * i)) for i in range(int(sys.argv[1]))]
 flights = pool.submit(runner.fly_chunk, samples).result()
