@@ -270,6 +270,13 @@ pub(crate) mod avx {
     };
     use std::ops::{Add, Div, Mul, Neg, Sub};
 
+    /// Whether the processor runs the AVX instructions of this type: the
+    /// precondition of every value, checked in debug builds where a value
+    /// is made from nothing (`from_lanes`, `splat`).
+    fn has_avx() -> bool {
+        is_x86_feature_detected!("avx")
+    }
+
     /// Lanes 0-3 and 4-7 (the layout of [`Lanes<8>`]).
     #[derive(Debug, Clone, Copy)]
     #[repr(C, align(64))]
@@ -279,6 +286,7 @@ pub(crate) mod avx {
         /// The same eight lanes.
         #[inline(always)]
         pub(crate) fn from_lanes(x: Lanes<8>) -> Self {
+            debug_assert!(has_avx(), "AvxLanes made on a processor without AVX");
             // SAFETY: both types are 64 bytes of eight f64 in lane order
             // (repr(C), align 64), and every bit pattern is valid for both.
             unsafe { std::mem::transmute::<Lanes<8>, AvxLanes>(x) }
@@ -345,6 +353,7 @@ pub(crate) mod avx {
     impl Real for AvxLanes {
         #[inline(always)]
         fn splat(x: f64) -> Self {
+            debug_assert!(has_avx(), "AvxLanes made on a processor without AVX");
             // SAFETY: as in `halves`.
             unsafe { AvxLanes(_mm256_set1_pd(x), _mm256_set1_pd(x)) }
         }
@@ -429,7 +438,8 @@ mod tests {
             return;
         }
         let v = |shift: usize| AvxLanes::from_lanes(lanes(shift));
-        for (s0, s1, s2) in [(0, 3, 5), (1, 2, 6), (4, 7, 1), (5, 5, 5), (2, 6, 0)] {
+        // (1, 7, 3): lanes 6 apart, so max_of / min_of meet -0.0 against +0.0.
+        for (s0, s1, s2) in [(0, 3, 5), (1, 2, 6), (4, 7, 1), (5, 5, 5), (2, 6, 0), (1, 7, 3)] {
             let (a, b, c) = (v(s0), v(s1), v(s2));
             let (x, y, z) = (lanes(s0), lanes(s1), lanes(s2));
             let same = |got: AvxLanes, want: Lanes<8>, what: &str| {

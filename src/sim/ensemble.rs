@@ -42,6 +42,7 @@ use crate::numerics::is_close;
 #[cfg(target_arch = "x86_64")]
 use crate::numerics::lanes::avx::AvxLanes;
 use crate::numerics::lanes::{Lanes, Real, array};
+use crate::numerics::rk4::substeps;
 use crate::params::{Ambient, ParamError, check_positive};
 use crate::physics::coefficients::DerivativeCoefficients;
 use crate::physics::generalized_mass::BlockInverse;
@@ -756,7 +757,7 @@ impl Ensemble {
             });
         }
         let (shared, start, isa) = (&self.shared, self.clock, self.instruction_set);
-        let steps = ((t_end_s - start.time_s) / shared.h_s).ceil() as usize; // saturating
+        let steps = steps_in(t_end_s - start.time_s, shared.h_s);
         let threads = threads_worth_starting(self.groups.len(), steps, self.threads);
         let per_thread = self.groups.len().div_ceil(threads);
         self.clock = if per_thread >= self.groups.len() {
@@ -779,9 +780,17 @@ impl Ensemble {
 /// loses on one thread.
 const MIN_GROUP_STEPS_PER_THREAD: usize = 48;
 
+/// RK4 steps of at most `h_s` in `span_s` (s), counted as the integrator
+/// counts them ([`substeps`]: a span that is a multiple of `h_s` up to
+/// rounding, such as 0.04 - 0.03 s in 1 ms steps, is not one step more).
+fn steps_in(span_s: f64, h_s: f64) -> usize {
+    usize::try_from(substeps(span_s, h_s).0).unwrap_or(usize::MAX)
+}
+
 /// How many of `threads` a call of `steps` steps of `groups` lane groups
-/// uses: each gets at least [`MIN_GROUP_STEPS_PER_THREAD`] of the work, and
-/// one thread is always used. The result does not depend on it: each lane is
+/// uses: the threads get at least [`MIN_GROUP_STEPS_PER_THREAD`] of the work
+/// each on average (the last chunk of groups may be smaller), and one thread
+/// is always used. The result does not depend on it: each lane is
 /// the scalar run, bit for bit, however the groups are shared out.
 fn threads_worth_starting(groups: usize, steps: usize, threads: usize) -> usize {
     let work = groups.saturating_mul(steps);
@@ -971,7 +980,19 @@ fn sample_if_due<T: KernelLanes>(group: &mut LaneGroup<T>, shared: &Shared, cloc
 
 #[cfg(test)]
 mod tests {
-    use super::{MIN_GROUP_STEPS_PER_THREAD, threads_worth_starting};
+    use super::{MIN_GROUP_STEPS_PER_THREAD, steps_in, threads_worth_starting};
+
+    #[test]
+    fn a_call_spanning_ten_grid_steps_counts_ten_whatever_the_rounding() {
+        // The grid instants k ms of a 150 s mission at 0.01 s calls: the raw
+        // quotient is 10.000000000000002 for almost half of them.
+        for k in 0..15_000 {
+            let (from, to) = (f64::from(k) * 1e-3, f64::from(k + 10) * 1e-3);
+            assert_eq!(steps_in(to - from, 1e-3), 10, "from {from} s");
+        }
+        assert_eq!(steps_in(0.0105, 1e-3), 11);
+        assert_eq!(steps_in(f64::MAX, 1e-3), usize::MAX);
+    }
 
     #[test]
     fn a_call_too_short_for_two_threads_stays_on_one() {
@@ -989,7 +1010,7 @@ mod tests {
     }
 
     #[test]
-    fn every_thread_started_gets_the_least_work_and_no_more_are_left_idle() {
+    fn the_threads_started_get_the_least_work_on_average_and_no_more_are_left_idle() {
         for groups in 0..24 {
             for steps in 0..120 {
                 for threads in 1..9 {
