@@ -2,7 +2,7 @@
 CARGO ?= cargo
 
 .PHONY: uq test lint rust-lint python-lint rust-test python-test importer-test rust-fmi-test importer-table \
-	fmus mission-bin bench-fmus build-tools venv descriptions bench bench-cpu bench-ensemble bench-fmpy bench-uq instructions mutants clean c-harness-test fuzz fuzz-tools fuzz-cmin fuzz-seeds
+	fmus dist cross-targets platform-test platform-masters platform-runners mission-bin bench-fmus build-tools venv descriptions bench bench-cpu bench-ensemble bench-fmpy bench-uq instructions mutants clean c-harness-test fuzz fuzz-tools fuzz-cmin fuzz-seeds
 
 VENV := .venv
 PYTHON := $(VENV)/bin/python
@@ -19,6 +19,29 @@ PORTABLE_TARGET := x86_64-unknown-linux-gnu.2.17
 PORTABLE_DIR := target/x86_64-unknown-linux-gnu/release
 PORTABLE_LIBRARY := $(PORTABLE_DIR)/libhexa_airship.so
 BUILD_VENV := target/build-tools-venv
+ZIGBUILD := PATH="$(abspath $(BUILD_VENV))/bin:$$PATH" $(CARGO) zigbuild --locked --release
+
+# `make dist`'s other platforms: Windows x86-64 (MinGW ABI, linked by zig against
+# its MinGW-w64 import libraries) and Linux aarch64 (glibc 2.17, as on x86-64).
+WINDOWS_TARGET := x86_64-pc-windows-gnu
+AARCH64_TARGET := aarch64-unknown-linux-gnu
+WINDOWS_LIBRARY := target/$(WINDOWS_TARGET)/release/hexa_airship.dll
+AARCH64_LIBRARY := target/$(AARCH64_TARGET)/release/libhexa_airship.so
+DIST_DIR := target/dist
+# The foreign builds deny warnings (code compiled only there, such as what
+# `cfg(target_arch)` leaves out, gets no host clippy run). The DLL exports what
+# the Linux library exports (the 44 fmi2* and 75 fmi3* functions) and nothing
+# else: zig's linker drops the export list rustc writes, and lld's MinGW mode
+# then exports every symbol, so the list is taken from the Linux library and
+# given to the linker as a module-definition file. The PE header gets a hash
+# of the DLL's contents, not the link time, in its timestamp field (lld's
+# /Brepro), so the same sources give the same DLL.
+WINDOWS_EXPORTS := target/$(WINDOWS_TARGET)/hexa_airship.def
+WINDOWS_FLAGS := CARGO_TARGET_X86_64_PC_WINDOWS_GNU_RUSTFLAGS="-D warnings -C link-arg=-Wl,/Brepro \
+	-C link-arg=$(abspath $(WINDOWS_EXPORTS))"
+AARCH64_FLAGS := CARGO_TARGET_AARCH64_UNKNOWN_LINUX_GNU_RUSTFLAGS="-D warnings"
+ZIG_CC := $(BUILD_VENV)/bin/python -m ziglang cc
+PLATFORM_MASTERS := target/platforms
 
 # ecos's libecosc.so needs libtbb.so.12, which the `tbb` wheel puts in the venv's lib/.
 ECOS_ENV := LD_LIBRARY_PATH="$(abspath $(VENV))/lib$${LD_LIBRARY_PATH:+:$$LD_LIBRARY_PATH}"
@@ -43,15 +66,31 @@ uq:
 	@echo "results in results/: the report is results/mc/report.md (figures in results/*/figures/)"
 
 ## test: every check and every test.
-test: lint rust-test python-test importer-test
+test: lint rust-test python-test importer-test platform-test
 
 ## fmus: the three FMUs, FMI 2.0 in target/fmu/ and FMI 3.0 in target/fmu/fmi3/ (the plant
 ## also model exchange), and the SSP of the pair, target/fmu/HexaAirship.ssp (portable binary).
 ## One compilation: the packaging tool is built for the portable target too (a glibc
 ## 2.17 binary runs here), so the FMUs cost no second build of the dependencies.
 fmus: build-tools
-	PATH="$(abspath $(BUILD_VENV))/bin:$$PATH" $(CARGO) zigbuild --locked --release -p hexa_airship -p hexa_airship_packaging --target $(PORTABLE_TARGET)
-	$(PORTABLE_DIR)/hexa_airship_packaging fmus $(PORTABLE_LIBRARY) $(FMU_DIR)
+	$(ZIGBUILD) -p hexa_airship -p hexa_airship_packaging --target $(PORTABLE_TARGET)
+	$(PORTABLE_DIR)/hexa_airship_packaging fmus $(FMU_DIR) x86_64-linux=$(PORTABLE_LIBRARY)
+
+## dist: the distributable archives in target/dist/: every FMU (FMI 2.0 and 3.0, the ensemble
+## included) and the SSP, each FMU with the binaries of Linux x86-64, Windows x86-64 and Linux
+## aarch64 (FMI 2.0: linux64 and win64; it names no aarch64 platform), from one Cargo.lock.
+dist: fmus cross-targets
+	mkdir -p $(dir $(WINDOWS_EXPORTS))
+	{ echo EXPORTS; nm -D --defined-only $(PORTABLE_LIBRARY) | awk '$$3 ~ /^fmi[23]/ { print "    " $$3 }' | sort; } \
+		>$(WINDOWS_EXPORTS)
+	$(WINDOWS_FLAGS) $(ZIGBUILD) -p hexa_airship --lib --target $(WINDOWS_TARGET)
+	$(AARCH64_FLAGS) $(ZIGBUILD) -p hexa_airship --lib --target $(AARCH64_TARGET).2.17
+	$(PORTABLE_DIR)/hexa_airship_packaging fmus $(DIST_DIR) x86_64-linux=$(PORTABLE_LIBRARY) \
+		x86_64-windows=$(WINDOWS_LIBRARY) aarch64-linux=$(AARCH64_LIBRARY)
+
+## cross-targets: the Rust standard libraries of dist's other platforms (rustup target add).
+cross-targets:
+	tools/ensure-cross-targets.sh $(WINDOWS_TARGET) $(AARCH64_TARGET)
 
 ## mission-bin: the core library's CLI, the run the FMU tests compare with. The FMUs'
 ## compilation builds it too (same target, same profile), so it costs nothing more:
@@ -61,7 +100,7 @@ mission-bin: fmus
 ## bench-fmus: the benchmarks' pass-through baseline, HexaPassThrough (FMI 2.0 and 3.0), built
 ## from the same binary as the FMUs into target/fmu/bench/, apart from the product's FMUs.
 bench-fmus: fmus
-	$(PORTABLE_DIR)/hexa_airship_packaging bench-fmus $(PORTABLE_LIBRARY) $(FMU_DIR)/bench
+	$(PORTABLE_DIR)/hexa_airship_packaging bench-fmus $(FMU_DIR)/bench x86_64-linux=$(PORTABLE_LIBRARY)
 
 ## build-tools: cargo-zigbuild and zig (pinned, from PyPI) in target/build-tools-venv.
 build-tools: $(BUILD_VENV)/.installed
@@ -98,7 +137,29 @@ python-test: fmus venv mission-bin
 ## SSP in FMPy, libcosim, ecos, the fmucontainer and the Rust `fmi` crate, against the
 ## core library's run; both checkers on the new FMUs; the portable binary's glibc needs.
 importer-test: fmus venv mission-bin rust-fmi-test c-harness-test
-	$(ECOS_ENV) $(PYTHON) -m pytest tests/importers -q -p no:cacheprovider
+	$(ECOS_ENV) $(PYTHON) -m pytest tests/importers -q -p no:cacheprovider -m "not platforms"
+
+## platform-test: every platform binary of dist's archives flown through the whole mission by the
+## C master of tests/platforms (FMI 2.0 and 3.0: the closed loop, the pair at 1 ms, the plant's
+## model exchange, the ensemble; bad input): Windows under wine, aarch64 under qemu, compared with
+## Linux x86-64; the DLL's imports and exports, the aarch64 library's glibc needs.
+platform-test: dist venv mission-bin platform-masters
+	HEXA_WINE_ROOT="$$(tools/ensure-platform-runners.sh)" $(PYTHON) -m pytest tests/importers/test_platforms.py -q \
+		-p no:cacheprovider --durations=5
+
+## platform-masters: the C master of tests/platforms built for each platform by zig cc.
+platform-masters: build-tools
+	mkdir -p $(PLATFORM_MASTERS)
+	$(ZIG_CC) -target x86_64-linux-gnu.2.17 $(MASTER_FLAGS) tests/platforms/master.c -ldl -lm -o $(PLATFORM_MASTERS)/master-x86_64-linux
+	$(ZIG_CC) -target aarch64-linux-gnu.2.17 $(MASTER_FLAGS) tests/platforms/master.c -ldl -lm -o $(PLATFORM_MASTERS)/master-aarch64-linux
+	$(ZIG_CC) -target x86_64-windows-gnu $(MASTER_FLAGS) tests/platforms/master.c -o $(PLATFORM_MASTERS)/master-x86_64-windows.exe
+# No contraction of a*b+c into one FMA (clang's default on aarch64): the master's own
+# RK4 must compute the same bits on every platform, so that only the FMU is compared.
+MASTER_FLAGS := -std=c11 -O1 -ffp-contract=off -Wall -Wextra -Werror
+
+## platform-runners: qemu-user with Debian's arm64 C library, and wine 10 in a cached Debian 13 chroot.
+platform-runners:
+	tools/ensure-platform-runners.sh >/dev/null
 
 ## rust-fmi-test: the Rust `fmi` crate as importer (installs libclang if missing).
 rust-fmi-test: fmus mission-bin

@@ -3,21 +3,31 @@
 //! 3.0 one as `DIR/fmi3/<modelIdentifier>.xml`, the plant-controller
 //! connections as `DIR/connections.json` and the SSP's `DIR/HexaAirship.ssd`
 //! and `DIR/ambient.ssv`;
-//! `hexa_airship_packaging fmus LIBRARY OUTDIR` builds
-//! `OUTDIR/<modelIdentifier>.fmu` (FMI 2.0, `binaries/linux64/`),
-//! `OUTDIR/fmi3/<modelIdentifier>.fmu` (FMI 3.0, `binaries/x86_64-linux/`;
-//! the FMI 3.0-only ensemble `HexaAirshipEnsemble` there alone),
-//! each with a copy of LIBRARY named `<modelIdentifier>.so`,
-//! `modelDescription.xml`, `documentation/index.html` and
-//! `documentation/model.md`, and `OUTDIR/HexaAirship.ssp` (the SSD, the two
-//! FMI 2.0 FMUs of the pair and the parameter set);
-//! `hexa_airship_packaging bench-fmus LIBRARY OUTDIR` builds the bench
-//! models' FMUs the same way (the pass-through baseline of the benchmarks,
-//! `OUTDIR/HexaPassThrough.fmu` and `OUTDIR/fmi3/HexaPassThrough.fmu`), kept
-//! apart from the product's (`make bench-fmus` writes them to `target/fmu/bench/`).
+//! `hexa_airship_packaging fmus OUTDIR PLATFORM=LIBRARY...` builds
+//! `OUTDIR/<modelIdentifier>.fmu` (FMI 2.0) and
+//! `OUTDIR/fmi3/<modelIdentifier>.fmu` (FMI 3.0; the FMI 3.0-only ensemble
+//! `HexaAirshipEnsemble` there alone), each with the given platforms' builds
+//! of the cdylib (`PLATFORM` is an FMI 3.0 platform tuple of
+//! [`platforms::PLATFORMS`]: `x86_64-linux=libhexa_airship.so` goes to
+//! `binaries/linux64/` and `binaries/x86_64-linux/`), `modelDescription.xml`,
+//! `documentation/index.html` and `documentation/model.md`, and
+//! `OUTDIR/HexaAirship.ssp` (the SSD, the two FMI 2.0 FMUs of the pair and
+//! the parameter set);
+//! `hexa_airship_packaging bench-fmus OUTDIR PLATFORM=LIBRARY...` builds the
+//! bench models' FMUs the same way (the pass-through baseline of the
+//! benchmarks, `OUTDIR/HexaPassThrough.fmu` and
+//! `OUTDIR/fmi3/HexaPassThrough.fmu`), kept apart from the product's
+//! (`make bench-fmus` writes them to `target/fmu/bench/`).
+//!
+//! The archives are reproducible: entries in a fixed order, each dated at the
+//! zip epoch (the `zip` crate without its clock), so the same binaries give
+//! the same bytes.
+
+mod platforms;
 
 use hexa_airship::fmi::models::connections;
 use hexa_airship::fmi::{ModelDocument, bench_model_documents, fmi3_only_model_documents, model_documents, ssp};
+use platforms::{Platform, PlatformBinary};
 use std::io::Write;
 use std::path::Path;
 use std::process::ExitCode;
@@ -69,11 +79,11 @@ impl Version {
             Version::Fmi3 => "3.0",
         }
     }
-    /// The platform folder under `binaries/`.
-    fn platform(self) -> &'static str {
+    /// The folder of `platform` under `binaries/`, if this version names it.
+    fn folder(self, platform: &Platform) -> Option<&'static str> {
         match self {
-            Version::Fmi2 => "linux64",
-            Version::Fmi3 => "x86_64-linux",
+            Version::Fmi2 => platform.fmi2,
+            Version::Fmi3 => Some(platform.fmi3),
         }
     }
 }
@@ -151,8 +161,9 @@ fn archive(path: &Path, entries: &[(String, &[u8])]) -> Result<(), String> {
     Ok(())
 }
 
-/// The `.fmu` of one model for one FMI version, as bytes in memory and on disk.
-fn fmu(doc: &ModelDocument, version: Version, binary: &[u8], path: &Path) -> Result<(), String> {
+/// The `.fmu` of one model for one FMI version, with each of `binaries`
+/// whose platform the version names.
+fn fmu(doc: &ModelDocument, version: Version, binaries: &[PlatformBinary], path: &Path) -> Result<(), String> {
     let id = doc.identifier;
     let xml = match version {
         Version::Fmi2 => doc
@@ -162,15 +173,22 @@ fn fmu(doc: &ModelDocument, version: Version, binary: &[u8], path: &Path) -> Res
         Version::Fmi3 => &doc.fmi3_xml,
     };
     let documentation = index_html(doc, version);
-    archive(
-        path,
-        &[
-            ("modelDescription.xml".into(), xml.as_bytes()),
-            (format!("binaries/{}/{id}.so", version.platform()), binary),
-            ("documentation/index.html".into(), documentation.as_bytes()),
-            ("documentation/model.md".into(), MODEL_DOCUMENT.as_bytes()),
-        ],
-    )
+    let mut entries: Vec<(String, &[u8])> = vec![("modelDescription.xml".into(), xml.as_bytes())];
+    for binary in binaries {
+        if let Some(folder) = version.folder(binary.platform) {
+            let name = format!("binaries/{folder}/{id}.{}", binary.platform.suffix);
+            entries.push((name, binary.bytes.as_slice()));
+        }
+    }
+    if entries.len() == 1 {
+        return Err(format!(
+            "no binary for FMI {} among the platforms given",
+            version.name()
+        ));
+    }
+    entries.push(("documentation/index.html".into(), documentation.as_bytes()));
+    entries.push(("documentation/model.md".into(), MODEL_DOCUMENT.as_bytes()));
+    archive(path, &entries)
 }
 
 /// `HexaAirship.ssp`: the SSD, the FMI 2.0 FMUs of the pair (already written
@@ -191,26 +209,25 @@ fn ssp_archive(out: &Path) -> Result<(), String> {
 }
 
 /// The FMI 2.0 and 3.0 `.fmu` of each of `documents` in `out` and `out/fmi3`.
-fn model_fmus(documents: Vec<ModelDocument>, library: &Path, out: &Path) -> Result<(), String> {
-    let binary = std::fs::read(library).map_err(|e| format!("{}: {e} (build the cdylib first)", library.display()))?;
+fn model_fmus(documents: Vec<ModelDocument>, binaries: &[PlatformBinary], out: &Path) -> Result<(), String> {
     for doc in documents {
         let id = doc.identifier;
         if doc.fmi2_xml.is_some() {
-            fmu(&doc, Version::Fmi2, &binary, &out.join(format!("{id}.fmu")))?;
+            fmu(&doc, Version::Fmi2, binaries, &out.join(format!("{id}.fmu")))?;
         }
         fmu(
             &doc,
             Version::Fmi3,
-            &binary,
+            binaries,
             &out.join("fmi3").join(format!("{id}.fmu")),
         )?;
     }
     Ok(())
 }
 
-fn build_fmus(library: &Path, out: &Path) -> Result<(), String> {
-    model_fmus(model_documents()?, library, out)?;
-    model_fmus(fmi3_only_model_documents()?, library, out)?;
+fn build_fmus(out: &Path, binaries: &[PlatformBinary]) -> Result<(), String> {
+    model_fmus(model_documents()?, binaries, out)?;
+    model_fmus(fmi3_only_model_documents()?, binaries, out)?;
     write_connections(out)?;
     ssp_archive(out)
 }
@@ -219,12 +236,15 @@ fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
     let result = match args.iter().map(String::as_str).collect::<Vec<_>>().as_slice() {
         ["write-descriptions", dir] => write_descriptions(Path::new(dir)),
-        ["fmus", library, out] => build_fmus(Path::new(library), Path::new(out)),
-        ["bench-fmus", library, out] => {
-            bench_model_documents().and_then(|documents| model_fmus(documents, Path::new(library), Path::new(out)))
+        ["fmus", out, binaries @ ..] => {
+            platforms::binaries(binaries).and_then(|binaries| build_fmus(Path::new(out), &binaries))
         }
+        ["bench-fmus", out, binaries @ ..] => platforms::binaries(binaries).and_then(|binaries| {
+            bench_model_documents().and_then(|documents| model_fmus(documents, &binaries, Path::new(out)))
+        }),
         _ => Err(
-            "usage: hexa_airship_packaging write-descriptions DIR | fmus LIBRARY OUTDIR | bench-fmus LIBRARY OUTDIR"
+            "usage: hexa_airship_packaging write-descriptions DIR | fmus OUTDIR PLATFORM=LIBRARY... \
+             | bench-fmus OUTDIR PLATFORM=LIBRARY..."
                 .into(),
         ),
     };

@@ -45,8 +45,10 @@ use crate::numerics::lanes::{Lanes, Real, array};
 use crate::numerics::rk4::substeps;
 use crate::params::{Ambient, ParamError, check_positive};
 use crate::physics::coefficients::DerivativeCoefficients;
+#[cfg(target_arch = "x86_64")]
 use crate::physics::generalized_mass::BlockInverse;
 use crate::physics::plant::{HeldDerivative, advance_with};
+#[cfg(target_arch = "x86_64")]
 use crate::physics::rotors::HexagonEfforts;
 use crate::physics::{HeldInput, Plant, PlantState, STATE_DIM};
 use crate::sim::{ClosedLoopConfig, History, Sample, SimError};
@@ -255,7 +257,9 @@ struct LaneGroup<T = L> {
 }
 
 impl<T: KernelLanes> LaneGroup<T> {
-    /// The same group in the lane type `S`, every value bit for bit.
+    /// The same group in the lane type `S`, every value bit for bit (for the
+    /// packed AVX2 kernel, so only on x86-64).
+    #[cfg(target_arch = "x86_64")]
     #[inline(always)]
     fn convert<S: KernelLanes>(&self) -> LaneGroup<S> {
         let c = |x: &T| S::from_lanes(x.to_lanes());

@@ -11,6 +11,12 @@ from fmpy_masters import Clock, Order
 from nominal import CLOSED_LOOP, Trajectory, core_nominal_run
 
 
+def pytest_configure(config: pytest.Config) -> None:
+    config.addinivalue_line(
+        "markers", "platforms: flies dist's foreign-platform binaries (`make platform-test`, needs wine and qemu)"
+    )
+
+
 @pytest.fixture(scope="session")
 def coupling() -> Coupling:
     return pair()
