@@ -2,8 +2,9 @@
 //! state and derivative variables of the table are the model's state vector
 //! and `Plant::derivative`; the declared dependencies (ModelStructure
 //! `Derivatives` and `Outputs`) are sound and tight, found by perturbing
-//! each state and input; bad vectors are refused and a drifted quaternion
-//! is renormalised in the outputs and discarded beyond its range.
+//! each state and input; bad vectors are refused, a drifted quaternion is
+//! renormalised in the outputs, and a state vector outside the model's
+//! domain is discarded when it is set.
 
 use hexa_airship::fmi::PlantFmu;
 use hexa_airship::fmi::core::{
@@ -203,13 +204,17 @@ fn a_drifted_quaternion_is_renormalised_in_the_outputs_and_discarded_beyond_its_
             dx[i]
         );
     }
-    // 20 % too long: no correct integration gets there.
+    // 20 % too long: no correct integration gets there. The vector is
+    // discarded when it is set, and the 5 % one stays.
+    let accepted = drifted;
     for q in &mut drifted[6..10] {
         *q *= 1.2 / 1.05;
     }
-    assert_eq!(s.set_continuous_states("set", &drifted), Status::Ok);
-    assert_eq!(s.get_derivatives("der", &mut dx), Status::Discard);
+    assert_eq!(s.set_continuous_states("set", &drifted), Status::Discard);
     assert_eq!(s.state(), ModelState::ContinuousTimeMode, "a discard keeps the state");
+    let mut held = [0.0; N];
+    assert_eq!(s.get_continuous_states("get", &mut held), Status::Ok);
+    assert_eq!(held, accepted);
     assert!(
         messages
             .lock()
@@ -272,4 +277,79 @@ fn the_session_clock_follows_set_time_and_nominals_are_positive() {
     assert!(nominal.iter().all(|&n| n > 0.0));
     assert_eq!(s.state_count(), 19);
     assert_eq!(s.event_indicator_count(), 0);
+}
+
+/// The state vectors of issue 18 (defect 2) that the model cannot evaluate,
+/// each a finite change of [`generic_state`]: a zero, a tiny and a denormal
+/// attitude quaternion, and a velocity, body rate or rotor speed of 1e300.
+fn unevaluable_states() -> Vec<(&'static str, [f64; N])> {
+    let with = |range: std::ops::Range<usize>, value: f64| {
+        let mut x = generic_state();
+        x[range].fill(value);
+        x
+    };
+    vec![
+        ("q = 0", with(6..10, 0.0)),
+        ("tiny q", with(6..10, 1e-160)),
+        ("denormal q", with(6..10, 5e-324)),
+        ("|v| = 1e300", with(3..4, 1e300)),
+        ("|Omega| = 1e300", with(11..12, 1e300)),
+        ("|omega| = 1e300", with(13..14, 1e300)),
+    ]
+}
+
+/// Issue 18, defect 2: `SetContinuousStates` took states it cannot evaluate
+/// (OK), after which reading `phi` wrote NaN into the caller's array and put
+/// the instance in the error state ("please report this as a bug"). Now the
+/// set call is discarded with a message naming the offending states, the
+/// states stay as they were, and every Real the instance has (outputs,
+/// states, derivatives, parameters) still reads finite under OK, as do the
+/// derivatives.
+#[test]
+fn regression_model_exchange_unevaluable_states_are_discarded_at_the_set_call() {
+    let reals: Vec<u32> = {
+        let table = PlantFmu::build_table().unwrap();
+        (0..table.scalars().len() as u32)
+            .filter(|&vr| {
+                matches!(
+                    table.scalar(vr).unwrap().1.kind,
+                    hexa_airship::fmi::core::Kind::Real { .. }
+                )
+            })
+            .collect()
+    };
+    for (what, bad) in unevaluable_states() {
+        let (mut s, messages) = continuous_time();
+        let good = generic_state();
+        assert_eq!(s.set_continuous_states("set", &good), Status::Ok, "{what}");
+        messages.lock().unwrap().clear();
+        assert_eq!(
+            s.set_continuous_states("fmiSetContinuousStates", &bad),
+            Status::Discard,
+            "{what}"
+        );
+        assert_eq!(
+            s.state(),
+            ModelState::ContinuousTimeMode,
+            "{what}: a discard keeps the mode"
+        );
+        let logged = messages.lock().unwrap().join("\n");
+        assert!(
+            logged.contains("fmiSetContinuousStates") && logged.contains("unchanged"),
+            "{what}: {logged}"
+        );
+        let mut held = [0.0; N];
+        assert_eq!(s.get_continuous_states("get", &mut held), Status::Ok, "{what}");
+        assert_eq!(held, good, "{what}: the states are the previous ones");
+        let mut values = vec![f64::NAN; reals.len()];
+        assert_eq!(s.get_real("get", &reals, &mut values), Status::Ok, "{what}");
+        assert!(values.iter().all(|v| v.is_finite()), "{what}: {values:?}");
+        let mut dx = [f64::NAN; N];
+        assert_eq!(s.get_derivatives("der", &mut dx), Status::Ok, "{what}");
+        assert!(dx.iter().all(|v| v.is_finite()), "{what}");
+        // The instance is usable: the next good vector is taken.
+        let mut next = good;
+        next[0] += 1.0;
+        assert_eq!(s.set_continuous_states("set", &next), Status::Ok, "{what}");
+    }
 }

@@ -1,8 +1,8 @@
 //! Model exchange over a [`Session`]: the master's integrator sets time and
 //! continuous states and reads their derivatives; the session checks the
-//! arguments, brings the model up to date and reports a state outside the
-//! model's domain as a discarded evaluation (the integrator retries with a
-//! smaller step). [`ExchangeInstance`] is the object-safe face a binding
+//! arguments, refuses a state vector outside the model's domain as a
+//! discarded set call (the states stay as they were; the integrator retries
+//! with a smaller step) and brings the model up to date before it is read. [`ExchangeInstance`] is the object-safe face a binding
 //! reaches through [`super::Instance::model_exchange`].
 //!
 //! The plant has no events: no event indicators, no time events, no
@@ -93,6 +93,14 @@ impl<M: ModelExchange> ExchangeInstance for Session<M> {
         if !time_s.is_finite() {
             return self.fail(&format!("{function}: time {time_s} s must be finite"));
         }
+        // The independent variable lives on [tStart, tStop] (FMI 2.0.4
+        // section 3.1, FMI 3.0 section 3.1): no time before the start.
+        let start_s = self.start_time_s();
+        if time_s < start_s {
+            return self.fail(&format!(
+                "{function}: time {time_s} s is before the start time {start_s} s of the run"
+            ));
+        }
         self.set_time_s(time_s);
         self.model_mut().set_time(time_s);
         Status::Ok
@@ -106,8 +114,19 @@ impl<M: ModelExchange> ExchangeInstance for Session<M> {
             let name = self.state_name(i);
             return self.fail(&format!("{function}: state {name} = {} rejected: must be finite", x[i]));
         }
-        // A state outside the model's domain is accepted here (an integrator
-        // may try one) and reported by the evaluation that would use it.
+        // A vector outside the model's domain is refused here, before it is
+        // taken: every output and derivative then stays computable from the
+        // states the instance holds (no NaN read back, no error state), and
+        // the integrator that offered it retries with a smaller step (FMI
+        // 2.0.4 section 2.1.3 and FMI 3.0 section 2.2.3, fmiDiscard).
+        if let Err(message) = self.model().check_continuous_states(x) {
+            self.logger().log(
+                Status::Discard,
+                Category::Discard,
+                &format!("{function}: state vector refused, the states are unchanged: {message}"),
+            );
+            return Status::Discard;
+        }
         self.model_mut().set_continuous_states(x);
         Status::Ok
     }
@@ -133,12 +152,7 @@ impl<M: ModelExchange> ExchangeInstance for Session<M> {
             Ok(status) => status,
             Err(status) => return status,
         };
-        if let Err(message) = self.model().check_continuous_states() {
-            // FMI: the integrator should retry with a smaller step.
-            self.logger()
-                .log(Status::Discard, Category::Discard, &format!("{function}: {message}"));
-            return Status::Discard;
-        }
+        // The states were checked when they were set (or restored).
         self.model().derivatives(dx);
         if let Some(i) = dx.iter().position(|v| !v.is_finite()) {
             let name = self.state_name(i);
@@ -156,8 +170,14 @@ impl<M: ModelExchange> ExchangeInstance for Session<M> {
         if let Err(status) = self.check_length(function, "the nominal vector", nominal.len()) {
             return status;
         }
-        self.model().nominals(nominal);
-        Status::Ok
+        // In initialization mode the nominals follow the parameters set so far.
+        match self.bring_up_to_date(function) {
+            Ok(status) => {
+                self.model().nominals(nominal);
+                status
+            }
+            Err(status) => status,
+        }
     }
 
     fn get_event_indicators(&mut self, function: &str, z: &mut [f64]) -> Status {

@@ -98,11 +98,12 @@ pub trait ModelExchange: Model {
     fn nominals(&self, nominal: &mut [f64]);
     /// Sets the model's time, s.
     fn set_time(&mut self, t_s: f64);
-    /// `Err` says why the current states lie outside the domain in which
-    /// the model holds (e.g. a quaternion whose norm drifted): the
-    /// evaluation is discarded so that the master's integrator retries with
-    /// a smaller step.
-    fn check_continuous_states(&self) -> Result<(), String> {
+    /// `Err` says why the state vector `x` (`STATE_COUNT` finite values)
+    /// lies outside the domain in which the model holds and every output and
+    /// derivative can be evaluated (e.g. a quaternion whose norm drifted or
+    /// is zero): the set call that offers it is discarded, the states stay
+    /// as they were, and the master's integrator retries with a smaller step.
+    fn check_continuous_states(&self, _x: &[f64]) -> Result<(), String> {
         Ok(())
     }
 }

@@ -170,6 +170,10 @@ impl<M: Model> Session<M> {
     pub(super) fn enter_state(&mut self, state: ModelState) {
         self.state = state;
     }
+    /// The start time of the run, s (`SetupExperiment` / `EnterInitializationMode`).
+    pub(super) fn start_time_s(&self) -> f64 {
+        self.start_time_s
+    }
     /// Sets the clock, s.
     pub(super) fn set_time_s(&mut self, time_s: f64) {
         self.time_s = time_s;

@@ -29,7 +29,8 @@ fn exchange(inst: &mut Fmi2Instance, call: Call, body: impl FnOnce(&mut dyn Exch
     }
 }
 
-/// `fmi2SetTime`.
+/// `fmi2SetTime`: a finite time not before the start time; Continuous-Time
+/// Mode only (the table allows Event Mode for purely discrete-time FMUs).
 ///
 /// # Safety
 /// See the module documentation.
@@ -44,7 +45,10 @@ pub unsafe extern "C" fn fmi2SetTime(c: Fmi2Component, time: f64) -> Fmi2Status 
     )
 }
 
-/// `fmi2SetContinuousStates`.
+/// `fmi2SetContinuousStates`: `fmi2Discard` (logged), the states unchanged,
+/// for a vector outside the model's domain, e.g. a quaternion whose norm is
+/// not within 1 +- 0.1 (zero, tiny, drifted) or a speed beyond the plant's
+/// bounds; `fmi2Error` for a NaN or an infinity.
 ///
 /// # Safety
 /// See the module documentation; `x` holds `nx` elements.
@@ -91,8 +95,9 @@ unsafe fn fill(
     )
 }
 
-/// `fmi2GetDerivatives`: `fmi2Discard` (logged) if the states lie outside
-/// the model's domain, e.g. a quaternion whose norm drifted beyond 1 +- 0.1.
+/// `fmi2GetDerivatives`: `fmi2Discard` (logged) if a derivative is not
+/// finite (the states are in the model's domain: `fmi2SetContinuousStates`
+/// refuses the others).
 ///
 /// # Safety
 /// See the module documentation; `derivatives` holds `nx` writable elements.

@@ -276,11 +276,19 @@ impl Call {
             | Call::GetIntegerStatus
             | Call::GetBooleanStatus
             | Call::GetStringStatus => STATUS,
-            Call::EnterEventMode | Call::CompletedIntegratorStep | Call::SetContinuousStates => CONTINUOUS_TIME,
+            // Again in event mode too: a master that set a new time in event
+            // mode (or handles an event of another FMU) enters it anew.
+            Call::EnterEventMode => EVENT | CONTINUOUS_TIME,
+            Call::CompletedIntegratorStep | Call::SetContinuousStates => CONTINUOUS_TIME,
             Call::NewDiscreteStates | Call::EnterContinuousTimeMode => EVENT,
-            Call::SetTime => EVENT | CONTINUOUS_TIME,
+            // The table allows it in event mode only for a purely
+            // discrete-time FMU (no continuous states); every model-exchange
+            // model of this library has continuous states.
+            Call::SetTime => CONTINUOUS_TIME,
             Call::GetEventIndicators | Call::GetContinuousStates | Call::GetDerivatives => EVALUATIONS,
-            Call::GetNominalsOfContinuousStates => INSTANTIATED | EVENT | CONTINUOUS_TIME | TERMINATED | ERROR,
+            // Since FMI 2.0.3 also in initialization mode (the nominals of the
+            // states an integrator will start from).
+            Call::GetNominalsOfContinuousStates => INSTANTIATED | EVALUATIONS,
         })
     }
 
@@ -378,9 +386,14 @@ mod tests {
     /// (`fmi2Instantiate`, whose new instance starts in `instantiated`).
     const WITHOUT_INSTANCE: [&str; 3] = ["fmi2GetTypesPlatform", "fmi2GetVersion", "fmi2Instantiate"];
 
-    /// The model-exchange table as the standard prints it (section 3.2.3),
-    /// transcribed the same way: columns instantiated, initialization mode,
-    /// event mode, continuous-time mode, terminated, error.
+    /// The model-exchange table as the standard prints it (FMI 2.0.4
+    /// section 3.2.3), transcribed the same way: columns instantiated,
+    /// initialization mode, event mode, continuous-time mode, terminated,
+    /// error (`start, end` and `fatal` as for co-simulation). A cell with a
+    /// footnote is `x` when the footnote's condition can hold for this
+    /// library's FMUs (which variables may be set is
+    /// [`crate::fmi::core::Session::settable`]'s; `fmi2SetTime` in event
+    /// mode is for purely discrete-time FMUs only, see the row).
     const STANDARD_ME: [(&str, &str); 32] = [
         ("fmi2SetDebugLogging", "xxxxxx"),
         ("fmi2FreeInstance", "xxxxxx"),
@@ -404,11 +417,13 @@ mod tests {
         ("fmi2SerializeFMUstate", "xxxxxx"),
         ("fmi2DeSerializeFMUstate", "xxxxxx"),
         ("fmi2GetDirectionalDerivative", ".xxxxx"),
-        ("fmi2EnterEventMode", "...x.."),
+        ("fmi2EnterEventMode", "..xx.."),
         ("fmi2NewDiscreteStates", "..x..."),
         ("fmi2EnterContinuousTimeMode", "..x..."),
         ("fmi2CompletedIntegratorStep", "...x.."),
-        ("fmi2SetTime", "..xx.."),
+        // Event mode: "only for a purely discrete-time FMU" (footnote), which
+        // no model-exchange model of this library is.
+        ("fmi2SetTime", "...x.."),
         ("fmi2SetContinuousStates", "...x.."),
         ("fmi2GetEventIndicators", ".xxxxx"),
         ("fmi2GetContinuousStates", ".xxxxx"),

@@ -9,7 +9,7 @@ pub mod entry;
 mod logger;
 pub mod model_description;
 #[allow(unsafe_code)] // the C entry points of model exchange
-mod model_exchange;
+pub mod model_exchange;
 pub mod state_table;
 pub mod types;
 

@@ -89,7 +89,8 @@ pub unsafe extern "C" fn fmi3SetTime(instance: Fmi3InstanceHandle, time: f64) ->
     )
 }
 
-/// `fmi3SetContinuousStates`.
+/// `fmi3SetContinuousStates`: `fmi3Discard` (logged), the states unchanged,
+/// for a vector outside the model's domain (see `fmi2SetContinuousStates`).
 ///
 /// # Safety
 /// See [`super::entry`]; `continuous_states` holds `n` elements.
@@ -137,9 +138,9 @@ fn fill(
     )
 }
 
-/// `fmi3GetContinuousStateDerivatives`: `fmi3Discard` (logged) if the
-/// states lie outside the model's domain, e.g. a quaternion whose norm
-/// drifted beyond 1 +- 0.1.
+/// `fmi3GetContinuousStateDerivatives`: `fmi3Discard` (logged) if a
+/// derivative is not finite (the states are in the model's domain:
+/// `fmi3SetContinuousStates` refuses the others).
 ///
 /// # Safety
 /// See [`super::entry`]; `derivatives` holds `n` writable elements.

@@ -12,7 +12,7 @@ use crate::fmi::core::{
 };
 use crate::params::{Ambient, VehicleParams};
 use crate::physics::{Plant, PlantInput, PlantState, STATE_DIM};
-use nalgebra::Vector3;
+use nalgebra::{SVector, Vector3};
 use serde::{Deserialize, Serialize};
 
 /// The plant FMU's data: parameters, the built plant, state and inputs.
@@ -77,6 +77,36 @@ pub fn declare_initial_dependencies<M: 'static>(b: &mut TableBuilder<M>) {
 /// the norm at 1 (the derivative of `q` is orthogonal to `q`), so an
 /// integration within any usable tolerance never comes near either bound.
 pub const QUATERNION_NORM_TOLERANCE: f64 = 0.1;
+
+/// How far a rotor speed state may overshoot the speeds the rotor dynamics
+/// (4) can reach, `[0, k_omega omega_max]`, while a master's integrator
+/// carries it: a relative margin on the upper bound (none below 0, the
+/// declared minimum of the output `omega`).
+pub const ROTOR_SPEED_MARGIN: f64 = 0.1;
+
+/// The domain of the model-exchange states, checked before a state vector
+/// is taken: a quaternion of norm within `1 +- QUATERNION_NORM_TOLERANCE`
+/// (so the Euler angles (1) and the renormalised `q` are defined: a zero,
+/// tiny or denormal quaternion is refused), [`check_state`] (finite, `|r|`,
+/// `|v|`, `|Omega|` within their divergence bounds) and rotor speeds within
+/// `[0, k_omega omega_max (1 + ROTOR_SPEED_MARGIN)]`. Inside it every
+/// output and derivative (docs/model.md (4)-(30)) is finite.
+fn check_exchange_state(state: &PlantState, vehicle: &VehicleParams) -> Result<(), String> {
+    let norm = state.quaternion().norm();
+    if !((1.0 - QUATERNION_NORM_TOLERANCE)..=(1.0 + QUATERNION_NORM_TOLERANCE)).contains(&norm) {
+        return Err(format!(
+            "the attitude state q_state has norm {norm:.6e}, outside 1 +- {QUATERNION_NORM_TOLERANCE}: the integration has drifted (tighten the tolerance or shorten the step)"
+        ));
+    }
+    check_state(state)?;
+    let top_rad_s = vehicle.k_omega * vehicle.omega_max_rad_s * (1.0 + ROTOR_SPEED_MARGIN);
+    if let Some(w) = state.rotor_speeds().iter().find(|w| !(0.0..=top_rad_s).contains(*w)) {
+        return Err(format!(
+            "a rotor speed state of {w:.6e} rad/s is outside [0, k_omega omega_max (1 + {ROTOR_SPEED_MARGIN})] = [0, {top_rad_s:.6e}] rad/s"
+        ));
+    }
+    Ok(())
+}
 
 /// The state vector [`PlantState::vector`] as model-exchange states: the
 /// outputs `r`, `v`, `Omega`, `omega` are states themselves; the attitude is
@@ -311,14 +341,11 @@ impl ModelExchange for PlantFmu {
         // The plant is autonomous: its derivative does not depend on time.
     }
 
-    fn check_continuous_states(&self) -> Result<(), String> {
-        let norm = self.state.quaternion().norm();
-        if !((1.0 - QUATERNION_NORM_TOLERANCE)..=(1.0 + QUATERNION_NORM_TOLERANCE)).contains(&norm) {
-            return Err(format!(
-                "the attitude state q_state has norm {norm:.6}, outside 1 +- {QUATERNION_NORM_TOLERANCE}: the integration has drifted (tighten the tolerance or shorten the step)"
-            ));
-        }
-        check_state(&self.state)
+    fn check_continuous_states(&self, x: &[f64]) -> Result<(), String> {
+        let candidate = PlantState {
+            vector: SVector::from_column_slice(x),
+        };
+        check_exchange_state(&candidate, &self.vehicle)
     }
 }
 
@@ -327,7 +354,6 @@ impl ModelExchange for PlantFmu {
 mod tests {
     use super::*;
     use crate::numerics::rk4;
-    use nalgebra::SVector;
 
     #[test]
     fn model_exchange_derivatives_are_the_plants_and_integrate_like_co_simulation() {
