@@ -428,7 +428,8 @@ mod tests {
         ("fmi2GetEventIndicators", ".xxxxx"),
         ("fmi2GetContinuousStates", ".xxxxx"),
         ("fmi2GetDerivatives", ".xxxxx"),
-        ("fmi2GetNominalsOfContinuousStates", "x.xxxx"),
+        // Initialization Mode since FMI 2.0.3.
+        ("fmi2GetNominalsOfContinuousStates", "xxxxxx"),
     ];
 
     fn check(calls: &[Call], standard: &[(&str, &str)], states: [ModelState; 6], other: [ModelState; 2]) -> usize {

@@ -74,7 +74,7 @@ pub unsafe extern "C" fn fmi3CompletedIntegratorStep(
     )
 }
 
-/// `fmi3SetTime`.
+/// `fmi3SetTime`: a finite time not before the start time.
 ///
 /// # Safety
 /// See [`super::entry`].
