@@ -62,7 +62,7 @@ def test_cvode_flies_the_mission_with_the_controller_as_the_core_run(coupling: C
     assert_mission_flown(run)
 
 
-def test_a_drifted_quaternion_is_renormalised_and_discarded_past_its_range() -> None:
+def test_a_drifted_quaternion_is_renormalised_and_refused_past_its_range() -> None:
     fmu = Fmu3(PLANT, model_exchange=True).instantiate()
     fmu.fmu.enterInitializationMode(startTime=0.0)
     fmu.fmu.exitInitializationMode()
@@ -89,9 +89,11 @@ def test_a_drifted_quaternion_is_renormalised_and_discarded_past_its_range() -> 
     assert all(math.isfinite(v) for v in dx)
     for i in range(4):
         x[offset + i] *= 1.2 / 1.05
-    fmu.fmu.setContinuousStates(x, n)
-    assert status_of(fmu.fmu.getContinuousStateDerivatives, dx, n) == DISCARD
+    # Past 1 +- 0.1 the vector is refused at the set call, and the states stay as they were.
+    assert status_of(fmu.fmu.setContinuousStates, x, n) == DISCARD
     assert any(s == DISCARD and "q_state" in m and "norm 1.2" in m for s, _, m in fmu.messages), fmu.messages
+    assert status_of(fmu.fmu.getContinuousStateDerivatives, dx, n) == 0
+    assert all(math.isfinite(v) for v in dx)
     fmu.fmu.terminate()
     fmu.free()
 

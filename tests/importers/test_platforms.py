@@ -181,15 +181,14 @@ def test_the_dist_archives_describe_the_model_as_the_host_archives_do(model: str
             assert a.read(binary) == b.read(binary)
 
 
-def test_the_ssp_carries_the_windows_binaries() -> None:
+def test_the_ssps_fmus_are_the_flown_fmi2_archives() -> None:
+    """The SSP's two FMUs are, byte for byte, the FMI 2.0 archives flown above (linux64 and win64)."""
     with zipfile.ZipFile(DIST_DIR / "HexaAirship.ssp") as ssp:
-        inner = [n for n in ssp.namelist() if n.endswith(".fmu")]
-        assert len(inner) == 2
+        inner = sorted(n for n in ssp.namelist() if n.endswith(".fmu"))
+        assert [n.rsplit("/", 1)[-1] for n in inner] == [f"{CONTROLLER}.fmu", f"{PLANT}.fmu"]
         for name in inner:
             model = name.rsplit("/", 1)[-1].removesuffix(".fmu")
-            with ssp.open(name) as fmu, zipfile.ZipFile(fmu) as archive_in_ssp:
-                binaries = sorted(n for n in archive_in_ssp.namelist() if n.startswith("binaries/"))
-                assert binaries == [f"binaries/linux64/{model}.so", f"binaries/win64/{model}.dll"]
+            assert ssp.read(name) == archive(model, Version.FMI2).read_bytes()
 
 
 def windows_library(tmp_path_name: str = "HexaAirship") -> bytes:
