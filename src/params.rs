@@ -8,6 +8,7 @@
 //! computational object ([`crate::physics::Plant`],
 //! [`crate::control::Controller`]) validates what it is built from.
 
+use crate::numerics::short;
 use serde::{Deserialize, Serialize};
 use std::fmt;
 
@@ -35,7 +36,7 @@ impl ParamError {
 
 impl fmt::Display for ParamError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(f, "{} = {} rejected: {}", self.name, self.value, self.reason)
+        write!(f, "{} = {} rejected: {}", self.name, short(self.value), self.reason)
     }
 }
 

@@ -34,6 +34,14 @@ impl SampleGrid {
         }
     }
 
+    /// This grid with `committed_samples` committed.
+    pub fn with_committed_samples(&self, committed_samples: u64) -> Self {
+        Self {
+            committed_samples,
+            ..*self
+        }
+    }
+
     /// Sample period `T_s`, s.
     pub fn period_s(&self) -> f64 {
         self.period_s
@@ -42,6 +50,17 @@ impl SampleGrid {
     /// The instant of the next sample not yet committed, s.
     pub fn next_sample_time_s(&self) -> f64 {
         self.first_sample_s + self.committed_samples as f64 * self.period_s
+    }
+
+    /// True if a loop at `time_s` that samples where due holds exactly the
+    /// samples up to `time_s` (up to rounding): the next sample instant is
+    /// after it, the last one committed not.
+    pub fn is_current_at(&self, time_s: f64) -> bool {
+        let next = self.next_sample_time_s();
+        let last = next - self.period_s;
+        let next_after = next > time_s && !is_close(next, time_s);
+        let last_not_after = last <= time_s || is_close(last, time_s);
+        self.committed_samples > 0 && next_after && last_not_after
     }
 
     /// The sample instant `t_0 + k T_s` that [`is_close`] to `time_s`, if any.

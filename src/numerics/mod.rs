@@ -4,10 +4,12 @@
 //! kernels written once for one vehicle and for lanes of vehicles.
 
 pub mod angles;
+pub mod format;
 pub mod lanes;
 pub mod rk4;
 pub mod time;
 
+pub use format::short;
 pub use time::is_close;
 
 /// True if the processor has AVX2 and FMA: the scalar hot paths

@@ -12,7 +12,9 @@ pub const RELATIVE_TOLERANCE: f64 = 1e-9;
 /// True if `a` and `b` (s) are the same instant up to rounding:
 /// `|a - b| <= 1e-9 max(|a|, |b|)`. Non-finite times are never close.
 pub fn is_close(a: f64, b: f64) -> bool {
-    (a - b).abs() <= RELATIVE_TOLERANCE * a.abs().max(b.abs())
+    // Without the finiteness test an infinity would be close to every time:
+    // `|-inf - t| = inf <= 1e-9 inf = inf`.
+    a.is_finite() && b.is_finite() && (a - b).abs() <= RELATIVE_TOLERANCE * a.abs().max(b.abs())
 }
 
 #[cfg(test)]
@@ -29,5 +31,7 @@ mod tests {
         assert!(!is_close(0.0, 1e-300));
         assert!(!is_close(1.0, f64::NAN));
         assert!(!is_close(f64::INFINITY, f64::INFINITY));
+        assert!(!is_close(f64::NEG_INFINITY, 0.13));
+        assert!(!is_close(0.13, f64::INFINITY));
     }
 }

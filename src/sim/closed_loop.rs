@@ -271,6 +271,20 @@ impl ClosedLoop {
                 from.time_s, self.start_time_s
             ));
         }
+        let saved_samples = from.controller.grid().committed_samples();
+        if !self
+            .controller
+            .grid()
+            .with_committed_samples(saved_samples)
+            .is_current_at(from.time_s)
+        {
+            return Err(format!(
+                "the saved controller has {} samples, not those of the saved time {} s on its grid of {} s",
+                saved_samples,
+                crate::numerics::short(from.time_s),
+                crate::numerics::short(self.controller.period_s())
+            ));
+        }
         self.controller.adopt(&from.controller)?;
         self.state = from.state;
         self.time_s = from.time_s;

@@ -660,10 +660,10 @@ impl Ensemble {
         if saved.grid.committed_samples() as f64 > elapsed_samples + 2.0 {
             return Err("the saved sample count does not fit the saved time".into());
         }
-        let mut grid = SampleGrid::new(period, self.shared.start_time_s);
-        for _ in 0..saved.grid.committed_samples() {
-            grid.commit();
-        }
+        // Compared without counting the samples one by one (a forged count of
+        // 1e18 would take centuries).
+        let grid =
+            SampleGrid::new(period, self.shared.start_time_s).with_committed_samples(saved.grid.committed_samples());
         if grid != saved.grid {
             return Err("the saved sample grid is not this ensemble's".into());
         }

@@ -12,6 +12,7 @@ use super::model::Model;
 use super::session::{ModelState, Session};
 use super::status::Status;
 use super::table::{Causality, Kind, Variable};
+use crate::numerics::short;
 
 impl<M: Model> Session<M> {
     /// How many values `vrs` name together now (`Err`: the first unknown
@@ -153,9 +154,10 @@ impl<M: Model> Session<M> {
                         variable.element_name(scalar.element)
                     };
                     return Some(format!(
-                        "{name} = {x} rejected: must be finite and inside its declared range [{}, {}] {}",
-                        attrs.min.unwrap_or(f64::NEG_INFINITY),
-                        attrs.max.unwrap_or(f64::INFINITY),
+                        "{name} = {} rejected: must be finite and inside its declared range [{}, {}] {}",
+                        short(x),
+                        short(attrs.min.unwrap_or(f64::NEG_INFINITY)),
+                        short(attrs.max.unwrap_or(f64::INFINITY)),
                         attrs.unit
                     ));
                 }

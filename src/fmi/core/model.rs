@@ -47,8 +47,15 @@ pub trait Model: Clone + Send + Serialize + DeserializeOwned + 'static {
     /// show (e.g. `b < a`), computes what depends on them, and sets the
     /// initial state for a run from `start_time_s`. Called when
     /// initialization mode is entered and again when it is left, if
-    /// parameters changed in between.
+    /// parameters changed in between. A model's own clock counts from 0 at
+    /// `start_time_s` (see [`CoSimulation::do_step`]), so that a run does not
+    /// depend on its start time.
     fn initialize(&mut self, start_time_s: f64) -> Result<(), String>;
+    /// The model's own clock, s since the start of the run, if it keeps one
+    /// (a restored state's clock must agree with the session's).
+    fn elapsed_s(&self) -> Option<f64> {
+        None
+    }
     /// Applies a batch of changed tunable parameters between steps; on error
     /// the caller restores the model as it was before the batch.
     fn apply_tunables(&mut self) -> Result<(), String>;
@@ -79,8 +86,10 @@ pub trait CoSimulation: Model {
     /// so that the caller can refuse a step whose work would not end in
     /// reasonable time.
     fn substeps_for(&self, dt_s: f64) -> f64;
-    /// Advances from `t_s` by `dt_s > 0`. On [`StepError::Diverged`] the model
-    /// must be left as it was before the call.
+    /// Advances from `t_s` by `dt_s > 0`, `t_s` counted from the start of the
+    /// run (the session's clock of elapsed time, summed from the steps: the
+    /// same numbers whatever the absolute start time). On
+    /// [`StepError::Diverged`] the model must be left as it was before the call.
     fn do_step(&mut self, t_s: f64, dt_s: f64) -> Result<Outcome, StepError>;
 }
 

@@ -17,7 +17,7 @@ use super::logging::{Category, Logger};
 use super::model::{CoSimulation, Model, StepError};
 use super::status::{Outcome, Status};
 use super::table::{Causality, Kind, Variability, Variable, VariableTable};
-use crate::numerics::is_close;
+use crate::numerics::{is_close, short};
 use std::sync::Arc;
 
 /// The states of the FMI state machines (the union of FMI 2.0's and 3.0's;
@@ -68,6 +68,7 @@ pub struct Snapshot<M> {
     model: M,
     state: ModelState,
     time_s: f64,
+    elapsed_s: f64,
     start_time_s: f64,
     stop_time_s: Option<f64>,
     parameters_changed: bool,
@@ -101,6 +102,12 @@ pub struct Session<M: Model> {
     state: ModelState,
     model: M,
     time_s: f64,
+    /// The model's clock: the time since `start_time_s`, s, summed from the
+    /// communication steps, so that a run is the same whatever its start
+    /// time (`start_time_s + elapsed_s` rounds to `time_s`; at 1e9 s one
+    /// ulp of the absolute time is 1.2e-7 s, a tenth of a per mille of a
+    /// 1 ms controller sample).
+    elapsed_s: f64,
     start_time_s: f64,
     stop_time_s: Option<f64>,
     /// A parameter was set since the model was last initialized.
@@ -128,6 +135,7 @@ impl<M: Model> Session<M> {
             state: ModelState::Instantiated,
             model,
             time_s: 0.0,
+            elapsed_s: 0.0,
             start_time_s: 0.0,
             stop_time_s: None,
             parameters_changed: false,
@@ -173,6 +181,7 @@ impl<M: Model> Session<M> {
     /// Sets the clock, s.
     pub(super) fn set_time_s(&mut self, time_s: f64) {
         self.time_s = time_s;
+        self.elapsed_s = time_s - self.start_time_s;
     }
     /// Brings the model up to date before it is evaluated (re-initializes
     /// after parameter changes in initialization mode); see `refresh`.
@@ -204,12 +213,15 @@ impl<M: Model> Session<M> {
     pub fn setup_experiment(&mut self, function: &str, start_time_s: f64, stop_time_s: Option<f64>) -> Status {
         if !start_time_s.is_finite() || stop_time_s.is_some_and(|t| !t.is_finite() || t < start_time_s) {
             return self.fail(&format!(
-                "{function}: bad times: start {start_time_s} s, stop {stop_time_s:?} s (finite, stop >= start)"
+                "{function}: bad times: start {} s, stop {} s (finite, stop >= start)",
+                short(start_time_s),
+                stop_time_s.map_or_else(|| "none".to_owned(), short)
             ));
         }
         self.start_time_s = start_time_s;
         self.stop_time_s = stop_time_s;
         self.time_s = start_time_s;
+        self.elapsed_s = 0.0;
         Status::Ok
     }
 
@@ -230,6 +242,7 @@ impl<M: Model> Session<M> {
             return status;
         }
         self.time_s = self.start_time_s;
+        self.elapsed_s = 0.0;
         self.stepped = false;
         self.state = ModelState::InitializationMode;
         Status::Ok
@@ -262,6 +275,7 @@ impl<M: Model> Session<M> {
                 self.model = model;
                 self.state = ModelState::Instantiated;
                 self.time_s = 0.0;
+                self.elapsed_s = 0.0;
                 self.start_time_s = 0.0;
                 self.stop_time_s = None;
                 self.parameters_changed = false;
@@ -417,9 +431,10 @@ impl<M: Model> Session<M> {
             (RealRefusal::NotSettable, _) => self.not_settable(function, vr),
             (RealRefusal::NotFinite, _) => self.fail(&format!("{function}: {name} = {x} rejected: must be finite")),
             (RealRefusal::OutOfRange, Kind::Real { attrs, .. }) => self.fail(&format!(
-                "{function}: {name} = {x} rejected: outside its declared range [{}, {}] {}",
-                attrs.min.unwrap_or(f64::NEG_INFINITY),
-                attrs.max.unwrap_or(f64::INFINITY),
+                "{function}: {name} = {} rejected: outside its declared range [{}, {}] {}",
+                short(x),
+                short(attrs.min.unwrap_or(f64::NEG_INFINITY)),
+                short(attrs.max.unwrap_or(f64::INFINITY)),
                 attrs.unit
             )),
             (RealRefusal::OutOfRange, _) => self.wrong_type(function, vr, "Real"),
@@ -622,6 +637,7 @@ impl<M: Model> Session<M> {
             model: self.model.clone(),
             state: self.state,
             time_s: self.time_s,
+            elapsed_s: self.elapsed_s,
             start_time_s: self.start_time_s,
             stop_time_s: self.stop_time_s,
             parameters_changed: self.parameters_changed,
@@ -634,6 +650,7 @@ impl<M: Model> Session<M> {
         self.model = snapshot.model.clone();
         self.state = snapshot.state;
         self.time_s = snapshot.time_s;
+        self.elapsed_s = snapshot.elapsed_s;
         self.start_time_s = snapshot.start_time_s;
         self.stop_time_s = snapshot.stop_time_s;
         self.parameters_changed = snapshot.parameters_changed;
@@ -652,42 +669,13 @@ impl<M: Model> Session<M> {
     /// rules, with everything derived from the parameters rebuilt.
     pub fn deserialize(&self, bytes: &[u8]) -> Result<Snapshot<M>, String> {
         let mut snapshot: Snapshot<M> = fmu_state::decode(&state_format::<M>(), bytes)?;
-        let times = [Some(snapshot.time_s), Some(snapshot.start_time_s), snapshot.stop_time_s];
-        if times.iter().flatten().any(|t| !t.is_finite()) || snapshot.time_s < snapshot.start_time_s {
-            return Err("the saved state's times are not finite or not in order".into());
-        }
-        for (vr, scalar) in self.table.scalars().iter().enumerate() {
-            let variable = &self.table.variables()[scalar.variable];
-            if !matches!(
-                variable.causality,
+        check_saved_times(&snapshot)?;
+        self.check_saved_values(&snapshot.model, |c| {
+            matches!(
+                c,
                 Causality::Parameter | Causality::Input | Causality::StructuralParameter
-            ) {
-                continue;
-            }
-            if let Kind::UInt64 { range, get, .. } = &variable.kind {
-                let n = get(&snapshot.model);
-                if !(range.0..=range.1).contains(&n) {
-                    return Err(format!(
-                        "the saved {} = {n} is outside [{}, {}]",
-                        variable.name, range.0, range.1
-                    ));
-                }
-            }
-            let Kind::Real { attrs, get, .. } = &variable.kind else {
-                continue;
-            };
-            for element in scalar.element..scalar.element + variable.values_per_reference(&snapshot.model) {
-                let x = get(&snapshot.model, element);
-                if !(x.is_finite() && attrs.contains(x)) {
-                    return Err(format!(
-                        "the saved {} = {x} (value reference {vr}) is outside its declared range [{}, {}]",
-                        variable.element_name(element),
-                        attrs.min.unwrap_or(f64::NEG_INFINITY),
-                        attrs.max.unwrap_or(f64::INFINITY)
-                    ));
-                }
-            }
-        }
+            )
+        })?;
         // Parameters set before the first initialization (or since the last)
         // need not obey the rules between values yet: those are checked when
         // initialization mode is entered or left. Such a state keeps only
@@ -714,7 +702,56 @@ impl<M: Model> Session<M> {
             .model
             .revalidate()
             .map_err(|e| format!("the saved state is not a valid state of {}: {e}", M::IDENTIFIER))?;
+        // What a running instance holds (the commands of the last sample, the
+        // outputs) obeys the declared ranges as every value read from it does.
+        self.check_saved_values(&snapshot.model, |c| c != Causality::Independent)?;
+        if let Some(model_clock_s) = snapshot.model.elapsed_s()
+            && !(model_clock_s == snapshot.elapsed_s || is_close(model_clock_s, snapshot.elapsed_s))
+        {
+            return Err(format!(
+                "the saved model clock {} s since the start is not the saved time {} s since the start",
+                short(model_clock_s),
+                short(snapshot.elapsed_s)
+            ));
+        }
         Ok(snapshot)
+    }
+
+    /// Checks every value of `model` whose causality `selected` picks (all
+    /// its elements) against its declared range, as a master's set call and
+    /// a read are checked.
+    fn check_saved_values(&self, model: &M, selected: impl Fn(Causality) -> bool) -> Result<(), String> {
+        for (vr, scalar) in self.table.scalars().iter().enumerate() {
+            let variable = &self.table.variables()[scalar.variable];
+            if !selected(variable.causality) {
+                continue;
+            }
+            if let Kind::UInt64 { range, get, .. } = &variable.kind {
+                let n = get(model);
+                if !(range.0..=range.1).contains(&n) {
+                    return Err(format!(
+                        "the saved {} = {n} is outside [{}, {}]",
+                        variable.name, range.0, range.1
+                    ));
+                }
+            }
+            let Kind::Real { attrs, get, .. } = &variable.kind else {
+                continue;
+            };
+            for element in scalar.element..scalar.element + variable.values_per_reference(model) {
+                let x = get(model, element);
+                if !(x.is_finite() && attrs.contains(x)) {
+                    return Err(format!(
+                        "the saved {} = {} (value reference {vr}) is outside its declared range [{}, {}]",
+                        variable.element_name(element),
+                        short(x),
+                        short(attrs.min.unwrap_or(f64::NEG_INFINITY)),
+                        short(attrs.max.unwrap_or(f64::INFINITY))
+                    ));
+                }
+            }
+        }
+        Ok(())
     }
 
     /// A model at its start values with every parameter and input of `saved`.
@@ -756,24 +793,86 @@ impl<M: Model> Session<M> {
     }
 }
 
+/// The longest run a saved state may hold, s: 2^52 ms (about 143 000
+/// years), where one ulp of the clock of time since the start reaches 1 ms,
+/// the controller's sample period and the integration step.
+pub const MAX_RUN_S: f64 = 4.503_599_627_370_496e12;
+
+/// Checks a saved state's clock as a running instance keeps it: finite
+/// times, the start not after now, now not past the stop time, and the time
+/// since the start (the model's clock) at least 0 and adding up to now.
+fn check_saved_times<M>(snapshot: &Snapshot<M>) -> Result<(), String> {
+    let (time, start, elapsed) = (snapshot.time_s, snapshot.start_time_s, snapshot.elapsed_s);
+    let times = [Some(time), Some(start), Some(elapsed), snapshot.stop_time_s];
+    if times.iter().flatten().any(|t| !t.is_finite()) || time < start || elapsed < 0.0 {
+        return Err("the saved state's times are not finite or not in order".into());
+    }
+    if elapsed > MAX_RUN_S {
+        return Err(format!(
+            "the saved time since the start {} s is longer than any run ({} s)",
+            short(elapsed),
+            short(MAX_RUN_S)
+        ));
+    }
+    if let Some(stop) = snapshot.stop_time_s
+        && time > stop
+        && !is_close(time, stop)
+    {
+        return Err(format!(
+            "the saved time {} s is past the saved stop time {} s",
+            short(time),
+            short(stop)
+        ));
+    }
+    let now = start + elapsed;
+    if !(now == time || is_close(now, time)) {
+        return Err(format!(
+            "the saved time {} s is not the saved start {} s plus the saved time since the start {} s",
+            short(time),
+            short(start),
+            short(elapsed)
+        ));
+    }
+    Ok(())
+}
+
 /// The most integration substeps one `DoStep` may take (about a second of
 /// work): a longer step is refused, not attempted, so that no call hangs.
 pub const MAX_SUBSTEPS_PER_STEP: f64 = 1e6;
 
 impl<M: CoSimulation> Session<M> {
+    /// The model's clock at the communication point `current_s` (accepted as
+    /// the FMU's time): the clock kept since the start when the master
+    /// passes the FMU's time back, else `current_s` less the start time
+    /// (exact at start 0, so that a run from 0 is as it always was).
+    fn elapsed_at(&self, current_s: f64) -> f64 {
+        if current_s == self.time_s {
+            self.elapsed_s
+        } else {
+            current_s - self.start_time_s
+        }
+    }
+
     /// One co-simulation step from `current_s` of `step_s`. The clock is
     /// resynchronised to `current_s` when it differs only by rounding, and
     /// ends at exactly `current_s + step_s`.
     pub fn do_step(&mut self, function: &str, current_s: f64, step_s: f64) -> Status {
         if !step_s.is_finite() || step_s <= 0.0 {
             return self.fail(&format!(
-                "{function}: communication step {step_s} s must be positive and finite"
+                "{function}: communication step {} s must be positive and finite",
+                short(step_s)
+            ));
+        }
+        if !current_s.is_finite() {
+            return self.fail(&format!(
+                "{function}: currentCommunicationPoint {current_s} s must be finite"
             ));
         }
         if !(current_s == self.time_s || is_close(current_s, self.time_s)) {
             return self.fail(&format!(
-                "{function}: currentCommunicationPoint {current_s} s does not match the FMU's time {} s",
-                self.time_s
+                "{function}: currentCommunicationPoint {} s does not match the FMU's time {} s",
+                short(current_s),
+                short(self.time_s)
             ));
         }
         let work = self.model.substeps_for(step_s);
@@ -788,7 +887,18 @@ impl<M: CoSimulation> Session<M> {
             && !is_close(end_s, stop)
         {
             return self.fail(&format!(
-                "{function}: the step to t = {end_s} s goes past the stop time {stop} s set in the experiment"
+                "{function}: the step to t = {} s goes past the stop time {} s set in the experiment",
+                short(end_s),
+                short(stop)
+            ));
+        }
+        // A step must move both clocks: at |t| near 1e300 (or 1e16 for a
+        // 1 ms step) `t + dt` rounds back to `t`, and a run cannot be kept.
+        if end_s <= current_s || self.elapsed_at(current_s) + step_s <= self.elapsed_at(current_s) {
+            return self.fail(&format!(
+                "{function}: a step of {} s from t = {} s is below the resolution of the clock there: start the experiment nearer 0",
+                short(step_s),
+                short(current_s)
             ));
         }
         // The sample the step commits; a warning about its inputs is logged
@@ -796,9 +906,11 @@ impl<M: CoSimulation> Session<M> {
         if let Err(status) = self.refresh(function) {
             return status;
         }
-        match self.model.do_step(current_s, step_s) {
+        let elapsed_s = self.elapsed_at(current_s);
+        match self.model.do_step(elapsed_s, step_s) {
             Ok(outcome) => {
                 self.time_s = end_s;
+                self.elapsed_s = elapsed_s + step_s;
                 self.stepped = true;
                 match outcome {
                     Outcome::Ok => Status::Ok,
@@ -807,11 +919,12 @@ impl<M: CoSimulation> Session<M> {
             }
             Err(StepError::Diverged(message)) => {
                 self.time_s = current_s;
+                self.elapsed_s = elapsed_s;
                 self.state = ModelState::StepFailed;
                 self.logger.log(
                     Status::Discard,
                     Category::Discard,
-                    &format!("{function}: step from t = {current_s} s discarded: {message}"),
+                    &format!("{function}: step from t = {} s discarded: {message}", short(current_s)),
                 );
                 Status::Discard
             }

@@ -4,6 +4,7 @@
 use super::attitude_outputs::AttitudeOutputs;
 use crate::control::{ControllerOutput, Leg, Mission, Reference};
 use crate::fmi::core::{DefaultExperiment, RealAttrs, Refs, TableBuilder, Variability};
+use crate::numerics::short;
 use crate::params::{Ambient, ControllerParams, VehicleParams};
 use crate::physics::{Plant, PlantInput, PlantState};
 use crate::sim::ClosedLoopConfig;
@@ -376,8 +377,9 @@ pub fn check_integration_step(h_s: f64, vehicle: &VehicleParams) -> Result<(), S
         Ok(())
     } else {
         Err(format!(
-            "h = {h_s} s must not exceed the rotor time constant tau_omega = {} s (RK4 on (4) would lose accuracy and then stability)",
-            vehicle.tau_omega_s
+            "h = {} s must not exceed the rotor time constant tau_omega = {} s (RK4 on (4) would lose accuracy and then stability)",
+            short(h_s),
+            short(vehicle.tau_omega_s)
         ))
     }
 }
@@ -428,7 +430,13 @@ impl MissionLegs {
             ];
             for (field, x, (min, max)) in fields {
                 if !(min..=max).contains(&x) {
-                    return Err(format!("leg {}: {field} = {x} is outside [{min}, {max}]", n + 1));
+                    return Err(format!(
+                        "leg {}: {field} = {} is outside [{}, {}]",
+                        n + 1,
+                        short(x),
+                        short(min),
+                        short(max)
+                    ));
                 }
             }
         }

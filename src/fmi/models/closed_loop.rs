@@ -77,13 +77,15 @@ impl Model for ClosedLoopFmu {
         })
     }
 
-    fn initialize(&mut self, start_time_s: f64) -> Result<(), String> {
+    /// The loop's clock counts from 0 at the start of the run (the session
+    /// gives each step's time since the start), whatever `start_time_s` is.
+    fn initialize(&mut self, _start_time_s: f64) -> Result<(), String> {
         check_integration_step(self.config.integration_step_s, &self.config.vehicle)?;
         // The controller's design model is the plant's Table 1; only its
         // densities differ (T_nom, p_nom).
         self.config.controller.design_vehicle = self.config.vehicle.clone();
         self.config.mission.legs = self.legs.legs.clone();
-        self.running = ClosedLoop::new_at(&self.config, self.ambient, start_time_s).map_err(|e| e.to_string())?;
+        self.running = ClosedLoop::new(&self.config, self.ambient).map_err(|e| e.to_string())?;
         Ok(())
     }
 
@@ -92,12 +94,15 @@ impl Model for ClosedLoopFmu {
         self.legs = MissionLegs::parse(&self.legs.text)?;
         self.config.controller.design_vehicle = self.config.vehicle.clone();
         self.config.mission.legs = self.legs.legs.clone();
-        let mut fresh =
-            ClosedLoop::new_at(&self.config, self.ambient, self.running.start_time_s()).map_err(|e| e.to_string())?;
+        let mut fresh = ClosedLoop::new(&self.config, self.ambient).map_err(|e| e.to_string())?;
         fresh.adopt(&self.running)?;
         check_restored_state(fresh.state(), &self.config.vehicle)?;
         self.running = fresh;
         Ok(())
+    }
+
+    fn elapsed_s(&self) -> Option<f64> {
+        Some(self.running.time_s())
     }
 
     fn apply_tunables(&mut self) -> Result<(), String> {

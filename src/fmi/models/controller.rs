@@ -196,13 +196,15 @@ impl Model for ControllerFmu {
         })
     }
 
-    fn initialize(&mut self, start_time_s: f64) -> Result<(), String> {
+    /// The controller's clock counts from 0 at the start of the run (the
+    /// session gives each step's time since the start), whatever `start_time_s` is.
+    fn initialize(&mut self, _start_time_s: f64) -> Result<(), String> {
         self.mission.legs = self.legs.legs.clone();
         self.mission.validate().map_err(|e| e.to_string())?;
         let controller = Controller::new(self.params.clone()).map_err(|e| e.to_string())?;
-        self.start_time_s = start_time_s;
-        self.time_s = start_time_s;
-        self.controller = SampledController::new(controller, NOMINAL_PERIOD_S, start_time_s, self.reference_now());
+        self.start_time_s = 0.0;
+        self.time_s = 0.0;
+        self.controller = SampledController::new(controller, NOMINAL_PERIOD_S, 0.0, self.reference_now());
         self.outputs_current = false;
         Ok(())
     }
@@ -223,6 +225,10 @@ impl Model for ControllerFmu {
         self.controller = fresh;
         self.outputs_current = false;
         Ok(())
+    }
+
+    fn elapsed_s(&self) -> Option<f64> {
+        Some(self.time_s - self.start_time_s)
     }
 
     fn apply_tunables(&mut self) -> Result<(), String> {

@@ -113,12 +113,14 @@ impl EnsembleFmu {
     fn held(&self, vehicle: usize) -> Option<ControllerOutput> {
         (vehicle < self.running.len()).then(|| self.running.held_output(vehicle))
     }
-    fn rebuild(&mut self, start_time_s: f64) -> Result<Ensemble, String> {
+    /// The ensemble at the parameters, its clock at 0 (the session gives
+    /// each step's time since the start of the run).
+    fn rebuild(&mut self) -> Result<Ensemble, String> {
         check_integration_step(self.config.integration_step_s, &self.config.vehicle)?;
         // The controller's design model is the plant's Table 1 (as in HexaAirship).
         self.config.controller.design_vehicle = self.config.vehicle.clone();
         self.config.mission.legs = self.legs.legs.clone();
-        let mut running = Ensemble::new_at(&self.config, &self.ambients, start_time_s).map_err(|e| e.to_string())?;
+        let mut running = Ensemble::new(&self.config, &self.ambients).map_err(|e| e.to_string())?;
         running.set_threads(self.running.threads());
         Ok(running)
     }
@@ -297,14 +299,14 @@ impl Model for EnsembleFmu {
         })
     }
 
-    fn initialize(&mut self, start_time_s: f64) -> Result<(), String> {
-        self.running = self.rebuild(start_time_s)?;
+    fn initialize(&mut self, _start_time_s: f64) -> Result<(), String> {
+        self.running = self.rebuild()?;
         Ok(())
     }
 
     fn revalidate(&mut self) -> Result<(), String> {
         self.legs = MissionLegs::parse(&self.legs.text)?;
-        let mut fresh = self.rebuild(self.running.start_time_s())?;
+        let mut fresh = self.rebuild()?;
         fresh.adopt(&self.running.dynamics())?;
         let omega_max = self.config.vehicle.omega_max_rad_s;
         for i in 0..fresh.len() {
@@ -320,9 +322,13 @@ impl Model for EnsembleFmu {
         Ok(())
     }
 
+    fn elapsed_s(&self) -> Option<f64> {
+        Some(self.running.time_s())
+    }
+
     fn apply_tunables(&mut self) -> Result<(), String> {
         // New ambients: the ensemble rebuilt at them, every vehicle where it was.
-        let mut fresh = self.rebuild(self.running.start_time_s())?;
+        let mut fresh = self.rebuild()?;
         fresh.adopt(&self.running.dynamics())?;
         self.running = fresh;
         Ok(())
