@@ -217,8 +217,14 @@ fn regression_cosim_a_step_below_the_clock_resolution_is_refused() {
 fn flight<M: CoSimulation>(start_s: f64, n: usize, dt_s: f64, names: &[&str]) -> Vec<Vec<u64>> {
     let (mut s, _) = started::<M>(start_s, None);
     let mut outputs = Vec::with_capacity(n);
-    for _ in 0..n {
-        steps(&mut s, 1, dt_s);
+    for k in 1..=n {
+        let t = s.last_successful_time_s();
+        assert_eq!(
+            s.do_step("step", t, dt_s),
+            Status::Ok,
+            "{}: step {k} from t0 = {start_s} s",
+            M::IDENTIFIER
+        );
         let row = names
             .iter()
             .flat_map(|name| all(&mut s, name))
