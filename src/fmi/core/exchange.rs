@@ -12,6 +12,7 @@ use super::logging::Category;
 use super::model::ModelExchange;
 use super::session::{ModelState, Session};
 use super::status::Status;
+use crate::numerics::short;
 
 /// What an event-mode update reports (the same five answers in FMI 2.0
 /// `fmi2EventInfo` and FMI 3.0 `fmi3UpdateDiscreteStates`).
@@ -91,14 +92,16 @@ impl<M: ModelExchange> ExchangeInstance for Session<M> {
 
     fn set_time(&mut self, function: &str, time_s: f64) -> Status {
         if !time_s.is_finite() {
-            return self.fail(&format!("{function}: time {time_s} s must be finite"));
+            return self.fail(&format!("{function}: time {} s must be finite", short(time_s)));
         }
         // The independent variable lives on [tStart, tStop] (FMI 2.0.4
         // section 3.1, FMI 3.0 section 3.1): no time before the start.
         let start_s = self.start_time_s();
         if time_s < start_s {
             return self.fail(&format!(
-                "{function}: time {time_s} s is before the start time {start_s} s of the run"
+                "{function}: time {} s is before the start time {} s of the run",
+                short(time_s),
+                short(start_s)
             ));
         }
         self.set_time_s(time_s);
@@ -112,7 +115,10 @@ impl<M: ModelExchange> ExchangeInstance for Session<M> {
         }
         if let Some(i) = x.iter().position(|v| !v.is_finite()) {
             let name = self.state_name(i);
-            return self.fail(&format!("{function}: state {name} = {} rejected: must be finite", x[i]));
+            return self.fail(&format!(
+                "{function}: state {name} = {} rejected: must be finite",
+                short(x[i])
+            ));
         }
         // A vector outside the model's domain is refused here, before it is
         // taken: every output and derivative then stays computable from the
