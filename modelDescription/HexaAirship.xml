@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="HexaAirship" guid="{9802cc21-4a7d-02e0-7156-08a3cd117891}" description="Hexa-rotor airship with its flight controller and waypoint mission (dos Santos &amp; Cunha Jr. 2019), closed loop" author="hexa-airship developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="hexa_airship 0.1.0" generationDateAndTime="2026-12-12T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="HexaAirship" guid="{59254725-78ed-ee28-9145-64e347988043}" description="Hexa-rotor airship with its flight controller and waypoint mission (dos Santos &amp; Cunha Jr. 2019), closed loop" author="hexa-airship developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="hexa_airship 0.1.0" generationDateAndTime="2026-12-12T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="HexaAirship" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -382,6 +382,9 @@
     <ScalarVariable name="Ts" valueReference="100" description="Controller sample period Ts, on its own grid whatever the communication step; the sampled loop is stable only below about 9 ms (docs/model.md section 7)" causality="parameter" variability="fixed">
       <Real unit="s" displayUnit="ms" start="0.001" min="0.00001" max="0.1"/>
     </ScalarVariable>
+    <ScalarVariable name="thrust_saturated" valueReference="101" description="True once the vertical force command F_cmd_G[3] (32) has been at its bound F_max[3] at every communication point for at least 10 s (2.5 time constants of the vertical loop (33)): the altitude cannot be held; the step that sets it returns a Warning. Stays true until the FMU is reset" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -430,6 +433,7 @@
       <Unknown index="43" dependencies=""/>
       <Unknown index="44" dependencies=""/>
       <Unknown index="45" dependencies=""/>
+      <Unknown index="102" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="1" dependencies="95"/>
@@ -477,6 +481,7 @@
       <Unknown index="43"/>
       <Unknown index="44"/>
       <Unknown index="45"/>
+      <Unknown index="102" dependencies=""/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="HexaAirshipController" guid="{5ad7860d-caf0-1bc3-a9e0-55ffe439a9ae}" description="Flight controller of the hexa-rotor airship (dos Santos &amp; Cunha Jr. 2019): saturated position and attitude laws, allocation, waypoint mission" author="hexa-airship developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="hexa_airship 0.1.0" generationDateAndTime="2026-12-12T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="HexaAirshipController" guid="{d7e941d6-cf4d-7eaa-7af1-5244adfee3db}" description="Flight controller of the hexa-rotor airship (dos Santos &amp; Cunha Jr. 2019): saturated position and attitude laws, allocation, waypoint mission" author="hexa-airship developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="hexa_airship 0.1.0" generationDateAndTime="2026-12-12T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="HexaAirshipController" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -325,6 +325,9 @@
     <ScalarVariable name="use_external_reference" valueReference="82" description="Follow r_ext, psi_ext instead of the mission" causality="parameter" variability="fixed">
       <Boolean start="false"/>
     </ScalarVariable>
+    <ScalarVariable name="thrust_saturated" valueReference="83" description="True once the vertical force command F_cmd_G[3] (32) has been at its bound F_max[3] at every communication point for at least 10 s (2.5 time constants of the vertical loop (33)): the altitude cannot be held; the step that sets it returns a Warning. Stays true until the FMU is reset" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -347,6 +350,7 @@
       <Unknown index="17" dependencies="20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36"/>
       <Unknown index="18" dependencies="20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36"/>
       <Unknown index="19" dependencies="20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36"/>
+      <Unknown index="84" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="1"/>
@@ -368,6 +372,7 @@
       <Unknown index="17"/>
       <Unknown index="18"/>
       <Unknown index="19"/>
+      <Unknown index="84" dependencies=""/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -594,3 +594,54 @@ fn the_functions_without_an_instance_answer_the_standards_strings() {
     assert_eq!(platform.to_str(), Ok("default"));
     assert_eq!(version.to_str(), Ok("2.0"));
 }
+
+/// Issue 18, defect 5, through the FMI 2.0 entry points: at 223.15 K and
+/// 50 kPa (inside the declared ranges) HexaAirship cannot hover under its
+/// force bound F_max[3]; ExitInitializationMode warns with the numbers, a
+/// DoStep returns fmi2Warning with a message and `thrust_saturated` turns
+/// true, where before every call returned fmi2OK while the vehicle fell.
+#[test]
+fn regression_issue18_5_an_unflyable_ambient_is_reported_by_warnings_and_thrust_saturated() {
+    let fmu = instantiate::<ClosedLoopFmu>("unflyable");
+    let saturated = fmu.vr("thrust_saturated");
+    let read_flag = || {
+        let mut value: Fmi2Boolean = 7;
+        // SAFETY: a live instance, one value reference and one value.
+        let status = unsafe { fmi2GetBoolean(fmu.c, &saturated, 1, &mut value) };
+        assert_eq!(status, Fmi2Status::Ok);
+        value != 0
+    };
+    assert_eq!(fmu.set(&["T_amb", "p_amb"], &[223.15, 50_000.0]), Fmi2Status::Ok);
+    // SAFETY: a live instance.
+    unsafe {
+        assert_eq!(fmi2SetupExperiment(fmu.c, 0, 0.0, 0.0, 0, 0.0), Fmi2Status::Ok);
+        assert_eq!(fmi2EnterInitializationMode(fmu.c), Fmi2Status::Ok);
+        assert_eq!(fmi2ExitInitializationMode(fmu.c), Fmi2Status::Warning);
+    }
+    assert!(
+        has(
+            &fmu.errors(),
+            &["fmi2ExitInitializationMode", "57.1", "F_max[3] = 54.6"]
+        ),
+        "{:?}",
+        fmu.errors()
+    );
+    assert!(!read_flag());
+    let mut warned_at = None;
+    for k in 0..6_000 {
+        let status = fmu.step(f64::from(k) * 0.01, 0.01);
+        if status == Fmi2Status::Warning {
+            warned_at = Some(k);
+            break;
+        }
+        assert_eq!(status, Fmi2Status::Ok, "step {k}");
+        assert!(!read_flag(), "the flag turns with the Warning, step {k}");
+    }
+    let warned_at = warned_at.expect("a DoStep returns fmi2Warning within 60 s");
+    assert!(read_flag(), "thrust_saturated after the Warning of step {warned_at}");
+    assert!(
+        has(&fmu.errors(), &["fmi2DoStep", "the altitude cannot be held"]),
+        "{:?}",
+        fmu.errors()
+    );
+}

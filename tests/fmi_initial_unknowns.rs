@@ -25,10 +25,14 @@ fn initial_outputs<M: Model>(perturb: Option<(u32, f64)>) -> Vec<f64> {
     values
 }
 
+/// The Real outputs (the Boolean `thrust_saturated` is false at initialization, whatever the knowns).
 fn output_refs<M: Model>() -> Vec<u32> {
     let table = M::build_table().unwrap();
     (0..table.scalars().len() as u32)
-        .filter(|&vr| table.scalar(vr).unwrap().1.causality == Causality::Output)
+        .filter(|&vr| {
+            let variable = table.scalar(vr).unwrap().1;
+            variable.causality == Causality::Output && matches!(variable.kind, Kind::Real { .. })
+        })
         .collect()
 }
 

@@ -87,12 +87,21 @@ fn check_table<M: Model>() {
                     assert!(attrs.contains(s), "{name}: start {s} outside its declared range");
                 }
             }
+            // A Boolean parameter starts at its start value; a Boolean output (calculated) has none.
+            Kind::Boolean { start, get, .. } if v.causality == Causality::Output => {
+                assert_eq!(*start, None, "{name}: a calculated output declares no start");
+                assert!(!get(&model, scalar.element), "{name}: false before any step");
+            }
             Kind::Boolean { start, get, .. } => assert_eq!(Some(get(&model, scalar.element)), *start, "{name}"),
             Kind::String { start, get, .. } => assert_eq!(Some(get(&model)), *start, "{name}"),
             Kind::UInt64 { start, get, .. } => assert_eq!(get(&model), *start, "{name}"),
         }
         if v.causality == Causality::Output {
-            assert_eq!(v.variability, Variability::Continuous, "{name}");
+            let expected = match v.kind {
+                Kind::Boolean { .. } => Variability::Discrete,
+                _ => Variability::Continuous,
+            };
+            assert_eq!(v.variability, expected, "{name}");
         } else if scalar.derivative_of.is_none() {
             assert!(
                 scalar.depends_on.is_empty(),

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="HexaAirship" instantiationToken="{7aeb69bf-74b4-85e6-d5be-609900fbeac5}" description="Hexa-rotor airship with its flight controller and waypoint mission (dos Santos &amp; Cunha Jr. 2019), closed loop" author="hexa-airship developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="hexa_airship 0.1.0" generationDateAndTime="2026-12-12T00:00:00Z" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="HexaAirship" instantiationToken="{ab2854ab-d83e-de67-7414-7ab4a479cf80}" description="Hexa-rotor airship with its flight controller and waypoint mission (dos Santos &amp; Cunha Jr. 2019), closed loop" author="hexa-airship developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="hexa_airship 0.1.0" generationDateAndTime="2026-12-12T00:00:00Z" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="HexaAirship" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" providesPerElementDependencies="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false" providesEvaluateDiscreteStates="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -102,7 +102,7 @@
   </LogCategories>
   <DefaultExperiment startTime="0" stopTime="150" stepSize="0.01"/>
   <ModelVariables>
-    <Float64 name="time" valueReference="101" description="Simulation time, the independent variable" causality="independent" variability="continuous" declaredType="s"/>
+    <Float64 name="time" valueReference="102" description="Simulation time, the independent variable" causality="independent" variability="continuous" declaredType="s"/>
     <Float64 name="r[1]" valueReference="0" description="Position of B in S_G (z up), component 1" causality="output" variability="continuous" initial="calculated" declaredType="m"/>
     <Float64 name="r[2]" valueReference="1" description="Position of B in S_G (z up), component 2" causality="output" variability="continuous" initial="calculated" declaredType="m"/>
     <Float64 name="r[3]" valueReference="2" description="Position of B in S_G (z up), component 3" causality="output" variability="continuous" initial="calculated" declaredType="m"/>
@@ -206,6 +206,7 @@
     </String>
     <Float64 name="h" valueReference="99" description="Largest RK4 step inside a communication step (equal substeps of at most h)" causality="parameter" variability="fixed" declaredType="s (ms)" min="0.00001" max="0.01" start="0.001"/>
     <Float64 name="Ts" valueReference="100" description="Controller sample period Ts, on its own grid whatever the communication step; the sampled loop is stable only below about 9 ms (docs/model.md section 7)" causality="parameter" variability="fixed" declaredType="s (ms)" min="0.00001" max="0.1" start="0.001"/>
+    <Boolean name="thrust_saturated" valueReference="101" description="True once the vertical force command F_cmd_G[3] (32) has been at its bound F_max[3] at every communication point for at least 10 s (2.5 time constants of the vertical loop (33)): the altitude cannot be held; the step that sets it returns a Warning. Stays true until the FMU is reset" causality="output" variability="discrete" initial="calculated"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="0" dependencies=""/>
@@ -253,6 +254,7 @@
     <Output valueReference="42" dependencies=""/>
     <Output valueReference="43" dependencies=""/>
     <Output valueReference="44" dependencies=""/>
+    <Output valueReference="101" dependencies=""/>
     <InitialUnknown valueReference="0" dependencies="94"/>
     <InitialUnknown valueReference="1" dependencies="95"/>
     <InitialUnknown valueReference="2" dependencies="96"/>
@@ -298,5 +300,6 @@
     <InitialUnknown valueReference="42"/>
     <InitialUnknown valueReference="43"/>
     <InitialUnknown valueReference="44"/>
+    <InitialUnknown valueReference="101" dependencies=""/>
   </ModelStructure>
 </fmiModelDescription>

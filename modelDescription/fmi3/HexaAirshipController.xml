@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="HexaAirshipController" instantiationToken="{9eb8f3ec-25b2-fe8e-2315-9d79e4a45225}" description="Flight controller of the hexa-rotor airship (dos Santos &amp; Cunha Jr. 2019): saturated position and attitude laws, allocation, waypoint mission" author="hexa-airship developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="hexa_airship 0.1.0" generationDateAndTime="2026-12-12T00:00:00Z" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="HexaAirshipController" instantiationToken="{b940f9bf-ed24-f843-814b-2d5c65b11bca}" description="Flight controller of the hexa-rotor airship (dos Santos &amp; Cunha Jr. 2019): saturated position and attitude laws, allocation, waypoint mission" author="hexa-airship developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="hexa_airship 0.1.0" generationDateAndTime="2026-12-12T00:00:00Z" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="HexaAirshipController" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" providesPerElementDependencies="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false" providesEvaluateDiscreteStates="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -98,7 +98,7 @@
   </LogCategories>
   <DefaultExperiment startTime="0" stopTime="150" stepSize="0.001"/>
   <ModelVariables>
-    <Float64 name="time" valueReference="83" description="Simulation time, the independent variable" causality="independent" variability="continuous" declaredType="s"/>
+    <Float64 name="time" valueReference="84" description="Simulation time, the independent variable" causality="independent" variability="continuous" declaredType="s"/>
     <Float64 name="omega_cmd[1]" valueReference="0" description="Rotor speed command wbar_i (43)-(44), component 1" causality="output" variability="continuous" initial="calculated" declaredType="rad/s" min="0"/>
     <Float64 name="omega_cmd[2]" valueReference="1" description="Rotor speed command wbar_i (43)-(44), component 2" causality="output" variability="continuous" initial="calculated" declaredType="rad/s" min="0"/>
     <Float64 name="omega_cmd[3]" valueReference="2" description="Rotor speed command wbar_i (43)-(44), component 3" causality="output" variability="continuous" initial="calculated" declaredType="rad/s" min="0"/>
@@ -184,27 +184,29 @@
       <Start value=""/>
     </String>
     <Boolean name="use_external_reference" valueReference="82" description="Follow r_ext, psi_ext instead of the mission" causality="parameter" variability="fixed" start="false"/>
+    <Boolean name="thrust_saturated" valueReference="83" description="True once the vertical force command F_cmd_G[3] (32) has been at its bound F_max[3] at every communication point for at least 10 s (2.5 time constants of the vertical loop (33)): the altitude cannot be held; the step that sets it returns a Warning. Stays true until the FMU is reset" causality="output" variability="discrete" initial="calculated"/>
   </ModelVariables>
   <ModelStructure>
-    <Output valueReference="0" dependencies="19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 83"/>
-    <Output valueReference="1" dependencies="19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 83"/>
-    <Output valueReference="2" dependencies="19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 83"/>
-    <Output valueReference="3" dependencies="19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 83"/>
-    <Output valueReference="4" dependencies="19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 83"/>
-    <Output valueReference="5" dependencies="19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 83"/>
-    <Output valueReference="6" dependencies="19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 83"/>
-    <Output valueReference="7" dependencies="19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 83"/>
-    <Output valueReference="8" dependencies="19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 83"/>
-    <Output valueReference="9" dependencies="19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 83"/>
-    <Output valueReference="10" dependencies="19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 83"/>
-    <Output valueReference="11" dependencies="19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 83"/>
-    <Output valueReference="12" dependencies="19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 83"/>
-    <Output valueReference="13" dependencies="19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 83"/>
-    <Output valueReference="14" dependencies="19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 83"/>
-    <Output valueReference="15" dependencies="19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 83"/>
-    <Output valueReference="16" dependencies="19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 83"/>
-    <Output valueReference="17" dependencies="19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 83"/>
-    <Output valueReference="18" dependencies="19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 83"/>
+    <Output valueReference="0" dependencies="19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 84"/>
+    <Output valueReference="1" dependencies="19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 84"/>
+    <Output valueReference="2" dependencies="19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 84"/>
+    <Output valueReference="3" dependencies="19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 84"/>
+    <Output valueReference="4" dependencies="19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 84"/>
+    <Output valueReference="5" dependencies="19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 84"/>
+    <Output valueReference="6" dependencies="19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 84"/>
+    <Output valueReference="7" dependencies="19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 84"/>
+    <Output valueReference="8" dependencies="19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 84"/>
+    <Output valueReference="9" dependencies="19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 84"/>
+    <Output valueReference="10" dependencies="19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 84"/>
+    <Output valueReference="11" dependencies="19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 84"/>
+    <Output valueReference="12" dependencies="19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 84"/>
+    <Output valueReference="13" dependencies="19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 84"/>
+    <Output valueReference="14" dependencies="19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 84"/>
+    <Output valueReference="15" dependencies="19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 84"/>
+    <Output valueReference="16" dependencies="19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 84"/>
+    <Output valueReference="17" dependencies="19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 84"/>
+    <Output valueReference="18" dependencies="19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 84"/>
+    <Output valueReference="83" dependencies=""/>
     <InitialUnknown valueReference="0"/>
     <InitialUnknown valueReference="1"/>
     <InitialUnknown valueReference="2"/>
@@ -224,5 +226,6 @@
     <InitialUnknown valueReference="16"/>
     <InitialUnknown valueReference="17"/>
     <InitialUnknown valueReference="18"/>
+    <InitialUnknown valueReference="83" dependencies=""/>
   </ModelStructure>
 </fmiModelDescription>

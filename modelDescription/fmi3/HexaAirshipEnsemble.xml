@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="HexaAirshipEnsemble" instantiationToken="{73c2d34e-d467-526d-b964-7e492303ff8e}" description="N hexa-rotor airships with their flight controllers on one waypoint mission, each at its own ambient temperature and pressure (dos Santos &amp; Cunha Jr. 2019), closed loop, flown in lockstep" author="hexa-airship developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="hexa_airship 0.1.0" generationDateAndTime="2026-12-12T00:00:00Z" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="HexaAirshipEnsemble" instantiationToken="{e33fc9a3-41b3-c877-9b05-7e89750b075a}" description="N hexa-rotor airships with their flight controllers on one waypoint mission, each at its own ambient temperature and pressure (dos Santos &amp; Cunha Jr. 2019), closed loop, flown in lockstep" author="hexa-airship developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="hexa_airship 0.1.0" generationDateAndTime="2026-12-12T00:00:00Z" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="HexaAirshipEnsemble" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" providesPerElementDependencies="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false" providesEvaluateDiscreteStates="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -98,7 +98,7 @@
   </LogCategories>
   <DefaultExperiment startTime="0" stopTime="150" stepSize="0.01"/>
   <ModelVariables>
-    <Float64 name="time" valueReference="60" description="Simulation time, the independent variable" causality="independent" variability="continuous" declaredType="s"/>
+    <Float64 name="time" valueReference="61" description="Simulation time, the independent variable" causality="independent" variability="continuous" declaredType="s"/>
     <UInt64 name="N" valueReference="0" description="Number of vehicles N: the rows of every array (set in Configuration Mode)" causality="structuralParameter" variability="fixed" min="1" max="100000" start="8"/>
     <Float64 name="r" valueReference="1" description="Position of B in S_G (z up) of each vehicle, row i = vehicle i" causality="output" variability="continuous" initial="calculated" declaredType="m">
       <Dimension valueReference="0"/>
@@ -186,6 +186,9 @@
     </String>
     <Float64 name="h" valueReference="58" description="Largest RK4 step inside a communication step (equal substeps of at most h)" causality="parameter" variability="fixed" declaredType="s (ms)" min="0.00001" max="0.01" start="0.001"/>
     <Float64 name="Ts" valueReference="59" description="Controller sample period Ts, on its own grid whatever the communication step; the sampled loop is stable only below about 9 ms (docs/model.md section 7)" causality="parameter" variability="fixed" declaredType="s (ms)" min="0.00001" max="0.1" start="0.001"/>
+    <Boolean name="thrust_saturated" valueReference="60" description="Per vehicle, as HexaAirship's thrust_saturated: True once the vertical force command F_cmd_G[3] (32) has been at its bound F_max[3] at every communication point for at least 10 s (2.5 time constants of the vertical loop (33)): the altitude cannot be held; the step that sets it returns a Warning. Stays true until the FMU is reset" causality="output" variability="discrete" initial="calculated">
+      <Dimension valueReference="0"/>
+    </Boolean>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="1" dependencies=""/>
@@ -197,6 +200,7 @@
     <Output valueReference="7" dependencies=""/>
     <Output valueReference="8" dependencies=""/>
     <Output valueReference="9" dependencies=""/>
+    <Output valueReference="60" dependencies=""/>
     <InitialUnknown valueReference="1"/>
     <InitialUnknown valueReference="2"/>
     <InitialUnknown valueReference="3"/>
@@ -206,5 +210,6 @@
     <InitialUnknown valueReference="7"/>
     <InitialUnknown valueReference="8"/>
     <InitialUnknown valueReference="9"/>
+    <InitialUnknown valueReference="60"/>
   </ModelStructure>
 </fmiModelDescription>

@@ -3,7 +3,9 @@
 pub mod closed_loop;
 pub mod ensemble;
 pub mod history;
+pub mod thrust_watch;
 
 pub use closed_loop::{Checkpoint, ClosedLoop, ClosedLoopConfig, SimError};
 pub use ensemble::{Ensemble, EnsembleDynamics, InstructionSet, LANES, VehicleDynamics, VehicleStatus};
 pub use history::{History, Sample};
+pub use thrust_watch::{SUSTAINED_SATURATION_S, ThrustVerdict, ThrustWatch};

@@ -58,6 +58,12 @@ pub trait Model: Clone + Send + Serialize + DeserializeOwned + 'static {
     /// initialization. The caller has checked every parameter and input value
     /// alone against its declared range.
     fn revalidate(&mut self) -> Result<(), String>;
+    /// A warning about the initialized model that does not stop it from
+    /// being simulated (e.g. an ambient at which it cannot hover), logged and
+    /// returned as a Warning by `ExitInitializationMode`.
+    fn initialization_warning(&self) -> Option<String> {
+        None
+    }
     /// Brings the outputs up to date with the inputs set since the last call.
     fn refresh_outputs(&mut self) -> Result<Outcome, String> {
         Ok(Outcome::Ok)

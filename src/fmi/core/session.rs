@@ -246,7 +246,10 @@ impl<M: Model> Session<M> {
             return status;
         }
         self.state = next;
-        Status::Ok
+        match self.model.initialization_warning() {
+            Some(message) => self.warn(&format!("{function}: {message}")),
+            None => Status::Ok,
+        }
     }
 
     /// Terminate.

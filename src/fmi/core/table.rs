@@ -668,6 +668,30 @@ impl<M: 'static> TableBuilder<M> {
         vr
     }
 
+    /// A scalar Boolean output, discrete.
+    pub fn boolean_output(
+        &mut self,
+        name: &str,
+        description: &str,
+        get: impl Fn(&M) -> bool + Send + Sync + 'static,
+    ) -> u32 {
+        self.push(
+            Declaration {
+                name,
+                len: 1,
+                description,
+                causality: Causality::Output,
+                variability: Variability::Discrete,
+                initial: Some(Initial::Calculated),
+            },
+            Kind::Boolean {
+                start: None,
+                get: Box::new(move |m, _| get(m)),
+                set: None,
+            },
+        )[0]
+    }
+
     /// A Boolean output array `name[N]` (FMI 3.0), discrete.
     pub fn sized_boolean_output(
         &mut self,

@@ -5,8 +5,8 @@ use super::attitude_outputs::AttitudeOutputs;
 use crate::control::{ControllerOutput, Leg, Mission, Reference};
 use crate::fmi::core::{DefaultExperiment, RealAttrs, Refs, TableBuilder, Variability};
 use crate::params::{Ambient, ControllerParams, VehicleParams};
-use crate::physics::{Plant, PlantInput, PlantState};
-use crate::sim::ClosedLoopConfig;
+use crate::physics::{Plant, PlantInput, PlantState, StaticBalance};
+use crate::sim::{ClosedLoopConfig, SUSTAINED_SATURATION_S, ThrustWatch};
 
 /// Accessor pair into a model's sub-structure.
 pub type Field<M, T> = (fn(&M) -> &T, fn(&mut M) -> &mut T);
@@ -262,6 +262,38 @@ pub const TEMPERATURE_RANGE_K: (f64, f64) = (223.15, 333.15);
 /// Declared range of an ambient pressure, Pa: 0.49 to 1.09 atm (sea level to
 /// about 5.5 km, and weather).
 pub const PRESSURE_RANGE_PA: (f64, f64) = (50_000.0, 110_000.0);
+
+/// The description of the `thrust_saturated` outputs.
+pub fn thrust_saturated_description() -> String {
+    format!(
+        "True once the vertical force command F_cmd_G[3] (32) has been at its bound F_max[3] at every communication point \
+         for at least {SUSTAINED_SATURATION_S} s (2.5 time constants of the vertical loop (33)): the altitude cannot be held; \
+         the step that sets it returns a Warning. Stays true until the FMU is reset"
+    )
+}
+
+/// The Boolean output `thrust_saturated` of a model with one [`ThrustWatch`].
+pub fn thrust_saturated_output<M: 'static>(b: &mut TableBuilder<M>, watch: fn(&M) -> &ThrustWatch) -> u32 {
+    b.boolean_output("thrust_saturated", &thrust_saturated_description(), move |m| {
+        watch(m).altitude_lost()
+    })
+}
+
+/// The static hover check of docs/model.md section 2: a warning if the
+/// thrust that holds the vehicle, `m g - F_b` at the plant's ambient,
+/// exceeds the controller's bound `F_max[3]` (32). The rotors could give it
+/// (the FMUs refuse an ambient where they cannot), but the controller never
+/// commands it: the vehicle will sink, and `thrust_saturated` will say so.
+pub fn hover_beyond_force_bound(balance: &StaticBalance, controller: &ControllerParams) -> Option<String> {
+    let force_max_3_n = controller.force_max_n[2];
+    (balance.hover_thrust_n > force_max_3_n).then(|| {
+        format!(
+            "at this ambient hovering needs m g - F_b = {:.2} N (m = {:.3} kg, F_b = {:.2} N) but the force command is bounded by \
+             F_max[3] = {force_max_3_n} N: the vehicle cannot hold its altitude and will sink",
+            balance.hover_thrust_n, balance.mass_kg, balance.lift_n
+        )
+    })
+}
 
 /// Table 2 (gains, bounds) and the controller's nominal T, p as fixed parameters.
 pub fn controller_parameters<M: 'static>(b: &mut TableBuilder<M>, f: Field<M, ControllerParams>) {

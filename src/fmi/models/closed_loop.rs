@@ -4,12 +4,13 @@
 use super::attitude_outputs::AttitudeOutputs;
 use super::blocks::{
     FliesClosedLoop, MissionLegs, ambient_parameters, check_integration_step, check_restored_state, check_state,
-    closed_loop_parameters, command_outputs, disturbance_inputs, plant_outputs, reference_outputs,
+    closed_loop_parameters, command_outputs, disturbance_inputs, hover_beyond_force_bound, plant_outputs,
+    reference_outputs, thrust_saturated_output,
 };
 use crate::fmi::core::{CoSimulation, DefaultExperiment, Model, Outcome, StepError, TableBuilder, VariableTable};
 use crate::params::Ambient;
 use crate::physics::PlantInput;
-use crate::sim::{ClosedLoop, ClosedLoopConfig, SimError};
+use crate::sim::{ClosedLoop, ClosedLoopConfig, SimError, ThrustVerdict, ThrustWatch};
 use serde::{Deserialize, Serialize};
 
 /// The closed-loop FMU's data.
@@ -21,6 +22,10 @@ pub struct ClosedLoopFmu {
     /// Only the disturbance fields are used (the rotor commands come from the controller).
     disturbance: PlantInput,
     running: ClosedLoop,
+    /// Whether the vertical force command has stayed at `F_max[3]` (the
+    /// output `thrust_saturated`), observed at the communication points.
+    #[serde(default)]
+    thrust: ThrustWatch,
     /// The attitude outputs of the running state (a memo, not part of the FMU state).
     #[serde(skip)]
     attitude: AttitudeOutputs,
@@ -57,6 +62,10 @@ impl Model for ClosedLoopFmu {
         closed_loop_parameters(&mut b);
         // The plant part starts as the plant FMU does; the commands depend on everything.
         super::plant::declare_initial_dependencies(&mut b);
+        // Appended last: the value references before it stay as they were.
+        let saturated = thrust_saturated_output(&mut b, |m| &m.thrust);
+        b.depends(&[saturated], &[]);
+        b.initial_depends(&["thrust_saturated"], &[]);
         b.build()
     }
 
@@ -73,6 +82,7 @@ impl Model for ClosedLoopFmu {
             ambient: Ambient::NOMINAL,
             disturbance: PlantInput::uniform(0.0),
             running,
+            thrust: ThrustWatch::default(),
             attitude: AttitudeOutputs::default(),
         })
     }
@@ -84,7 +94,12 @@ impl Model for ClosedLoopFmu {
         self.config.controller.design_vehicle = self.config.vehicle.clone();
         self.config.mission.legs = self.legs.legs.clone();
         self.running = ClosedLoop::new_at(&self.config, self.ambient, start_time_s).map_err(|e| e.to_string())?;
+        self.thrust = ThrustWatch::default();
         Ok(())
+    }
+
+    fn initialization_warning(&self) -> Option<String> {
+        hover_beyond_force_bound(self.running.plant().balance(), &self.config.controller)
     }
 
     fn revalidate(&mut self) -> Result<(), String> {
@@ -96,6 +111,7 @@ impl Model for ClosedLoopFmu {
             ClosedLoop::new_at(&self.config, self.ambient, self.running.start_time_s()).map_err(|e| e.to_string())?;
         fresh.adopt(&self.running)?;
         check_restored_state(fresh.state(), &self.config.vehicle)?;
+        self.thrust.check_restored(fresh.start_time_s(), fresh.time_s())?;
         self.running = fresh;
         Ok(())
     }
@@ -122,6 +138,23 @@ impl Model for ClosedLoopFmu {
     }
 }
 
+impl ClosedLoopFmu {
+    /// Observes the held vertical force command now (at the end of a step,
+    /// on the loop's own clock): a Warning from the step at which its
+    /// saturation becomes sustained.
+    fn watch_thrust(&mut self) -> Outcome {
+        let time_s = self.running.time_s();
+        let force_max_3_n = self.config.controller.force_max_n[2];
+        let force_cmd_3_n = self.running.held_output().force_cmd_g_n[2];
+        match self.thrust.observe(time_s, force_cmd_3_n, force_max_3_n) {
+            ThrustVerdict::Quiet => Outcome::Ok,
+            ThrustVerdict::NewlyLost { saturated_since_s } => {
+                Outcome::Warning(ThrustWatch::message(saturated_since_s, time_s, force_max_3_n))
+            }
+        }
+    }
+}
+
 impl CoSimulation for ClosedLoopFmu {
     fn substeps_for(&self, dt_s: f64) -> f64 {
         // Segments between samples, each split into substeps of at most h.
@@ -138,7 +171,7 @@ impl CoSimulation for ClosedLoopFmu {
         let before = self.running.checkpoint();
         match self.running.advance_to(t_s + dt_s) {
             Ok(()) => match check_state(self.running.state()) {
-                Ok(()) => Ok(Outcome::Ok),
+                Ok(()) => Ok(self.watch_thrust()),
                 Err(message) => {
                     self.running.restore(before);
                     Err(StepError::Diverged(message))

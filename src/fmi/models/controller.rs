@@ -11,7 +11,7 @@
 
 use super::blocks::{
     HEADING_RANGE_RAD, MissionLegs, POSITION_RANGE_M, command_outputs, controller_parameters, mission_legs_parameter,
-    mission_parameters, reference_outputs, vehicle_parameters,
+    mission_parameters, reference_outputs, thrust_saturated_output, vehicle_parameters,
 };
 use crate::control::{Controller, ControllerOutput, Measurement, Mission, Reference, SampledController};
 use crate::fmi::core::{
@@ -19,6 +19,7 @@ use crate::fmi::core::{
 };
 use crate::frames::attitude_matrix_from_quaternion;
 use crate::params::ControllerParams;
+use crate::sim::{ThrustVerdict, ThrustWatch};
 use nalgebra::{Quaternion, Vector3, Vector4};
 use serde::{Deserialize, Serialize};
 
@@ -54,6 +55,10 @@ pub struct ControllerFmu {
     outputs_current: bool,
     /// True if the current inputs are an attitude.
     input_is_attitude: bool,
+    /// Whether the committed vertical force command has stayed at
+    /// `F_max[3]` (the output `thrust_saturated`), one observation per step.
+    #[serde(default)]
+    thrust: ThrustWatch,
 }
 
 impl ControllerFmu {
@@ -158,6 +163,10 @@ impl Model for ControllerFmu {
             |m| m.use_external_reference,
             |m, x| m.use_external_reference = x,
         );
+        // Appended last: the value references before it stay as they were.
+        let saturated = thrust_saturated_output(&mut b, |m| &m.thrust);
+        b.depends(&[saturated], &[]);
+        b.initial_depends(&["thrust_saturated"], &[]);
         b.build()
     }
 
@@ -193,6 +202,7 @@ impl Model for ControllerFmu {
             output,
             outputs_current: false,
             input_is_attitude: true,
+            thrust: ThrustWatch::default(),
         })
     }
 
@@ -204,6 +214,7 @@ impl Model for ControllerFmu {
         self.time_s = start_time_s;
         self.controller = SampledController::new(controller, NOMINAL_PERIOD_S, start_time_s, self.reference_now());
         self.outputs_current = false;
+        self.thrust = ThrustWatch::default();
         Ok(())
     }
 
@@ -220,6 +231,7 @@ impl Model for ControllerFmu {
         let controller = Controller::new(self.params.clone()).map_err(|e| e.to_string())?;
         let mut fresh = SampledController::new(controller, NOMINAL_PERIOD_S, self.start_time_s, self.reference_now());
         fresh.adopt(&self.controller)?;
+        self.thrust.check_restored(self.start_time_s, self.time_s)?;
         self.controller = fresh;
         self.outputs_current = false;
         Ok(())
@@ -284,6 +296,15 @@ impl CoSimulation for ControllerFmu {
         self.controller.commit(self.reference, self.output);
         self.time_s = t_s + dt_s;
         self.outputs_current = false;
-        Ok(Outcome::Ok)
+        // The sample committed is that of t_s: its command holds from then on.
+        let force_max_3_n = self.params.force_max_n[2];
+        match self.thrust.observe(t_s, self.output.force_cmd_g_n[2], force_max_3_n) {
+            ThrustVerdict::Quiet => Ok(Outcome::Ok),
+            ThrustVerdict::NewlyLost { saturated_since_s } => Ok(Outcome::Warning(ThrustWatch::message(
+                saturated_since_s,
+                t_s,
+                force_max_3_n,
+            ))),
+        }
     }
 }

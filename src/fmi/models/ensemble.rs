@@ -8,7 +8,7 @@
 //! The arrays are FMI 3.0 arrays whose row count is the structural
 //! parameter `N` (set in Configuration Mode): `T_amb[N]`, `p_amb[N]`
 //! (tunable parameters), `r[N,3]`, `v[N,3]`, `phi[N]`, `theta[N]`, `psi[N]`,
-//! `F_cmd[N]`, `T_cmd[N,3]`, `F_b[N]` and `diverged[N]` (outputs). The
+//! `F_cmd[N]`, `T_cmd[N,3]`, `F_b[N]`, `diverged[N]` and `thrust_saturated[N]` (outputs). The
 //! outputs have `N` rows from `fmi3EnterInitializationMode` on (before it,
 //! as many as the ensemble last built).
 //!
@@ -19,19 +19,21 @@
 
 use super::blocks::{
     FliesClosedLoop, MissionLegs, PRESSURE_RANGE_PA, TEMPERATURE_RANGE_K, check_integration_step, check_restored_state,
-    check_state, closed_loop_parameters,
+    check_state, closed_loop_parameters, hover_beyond_force_bound, thrust_saturated_description,
 };
 use crate::control::ControllerOutput;
 use crate::fmi::core::{
     CoSimulation, DefaultExperiment, Model, Outcome, RealAttrs, StepError, TableBuilder, Variability, VariableTable,
 };
 use crate::params::Ambient;
-use crate::physics::PlantState;
-use crate::sim::{ClosedLoopConfig, Ensemble, EnsembleDynamics, VehicleStatus};
+use crate::physics::{PlantState, StaticBalance};
+use crate::sim::{ClosedLoopConfig, Ensemble, EnsembleDynamics, ThrustVerdict, ThrustWatch, VehicleStatus};
 use serde::{Deserialize, Serialize};
 
 /// Declared range of `N`, the number of vehicles.
 pub const VEHICLE_COUNT_RANGE: (u64, u64) = (1, 100_000);
+/// How many vehicles a warning names one by one (the rest are counted).
+const MAX_VEHICLES_NAMED: usize = 8;
 /// Start value of `N`: one lane group.
 pub const VEHICLE_COUNT_START: u64 = 8;
 
@@ -45,6 +47,9 @@ pub struct EnsembleFmu {
     /// One per vehicle: `N` of them.
     ambients: Vec<Ambient>,
     running: Ensemble,
+    /// One per vehicle of `running`: whether its vertical force command has
+    /// stayed at `F_max[3]` (the output `thrust_saturated[i]`).
+    thrust: Vec<ThrustWatch>,
 }
 
 /// What a saved FMU state holds.
@@ -57,6 +62,10 @@ struct Saved {
     /// None while `N` was changed in Configuration Mode and the ensemble not
     /// yet rebuilt for it (before initialization, which rebuilds it anyway).
     dynamics: Option<EnsembleDynamics>,
+    /// One per vehicle of the dynamics (none in a state saved before they
+    /// existed; ignored without dynamics).
+    #[serde(default)]
+    thrust: Vec<ThrustWatch>,
 }
 
 impl From<EnsembleFmu> for Saved {
@@ -67,6 +76,7 @@ impl From<EnsembleFmu> for Saved {
             config: m.config,
             legs: m.legs,
             ambients: m.ambients,
+            thrust: m.thrust,
         }
     }
 }
@@ -86,11 +96,24 @@ impl TryFrom<Saved> for EnsembleFmu {
         if let Some(dynamics) = &saved.dynamics {
             running.adopt(dynamics)?;
         }
+        let mut thrust = saved.thrust;
+        // No dynamics (N changed in Configuration Mode): the watches of the old N go.
+        if saved.dynamics.is_none() || thrust.is_empty() {
+            thrust = vec![ThrustWatch::default(); running.len()];
+        }
+        if thrust.len() != running.len() {
+            return Err(format!(
+                "the saved state has {} thrust watches for {} vehicles",
+                thrust.len(),
+                running.len()
+            ));
+        }
         Ok(Self {
             config: saved.config,
             legs: saved.legs,
             ambients: saved.ambients,
             running,
+            thrust,
         })
     }
 }
@@ -214,6 +237,7 @@ fn declare(b: &mut TableBuilder<EnsembleFmu>) {
         "True once the vehicle stopped: its state stopped being finite or left the physical range; it keeps its last good state",
         |m, i| i < m.running.len() && m.running.status(i) != VehicleStatus::Flying,
     );
+    let watch_rows = |m: &EnsembleFmu| m.running.len();
     let ambient_rows = |m: &EnsembleFmu| m.ambients.len();
     b.sized_parameter(
         "T_amb",
@@ -254,6 +278,17 @@ fn declare(b: &mut TableBuilder<EnsembleFmu>) {
         ),
     );
     closed_loop_parameters(b);
+    // Appended last: the value references before it stay as they were.
+    b.sized_boolean_output(
+        "thrust_saturated",
+        n,
+        watch_rows,
+        &format!(
+            "Per vehicle, as HexaAirship's thrust_saturated: {}",
+            thrust_saturated_description()
+        ),
+        |m, i| m.thrust.get(i).is_some_and(ThrustWatch::altitude_lost),
+    );
 }
 
 impl FliesClosedLoop for EnsembleFmu {
@@ -290,6 +325,7 @@ impl Model for EnsembleFmu {
         let ambients = vec![Ambient::NOMINAL; VEHICLE_COUNT_START as usize];
         let running = Ensemble::new(&config, &ambients).map_err(|e| e.to_string())?;
         Ok(Self {
+            thrust: vec![ThrustWatch::default(); running.len()],
             config,
             legs: MissionLegs::default(),
             ambients,
@@ -299,7 +335,31 @@ impl Model for EnsembleFmu {
 
     fn initialize(&mut self, start_time_s: f64) -> Result<(), String> {
         self.running = self.rebuild(start_time_s)?;
+        self.thrust = vec![ThrustWatch::default(); self.running.len()];
         Ok(())
+    }
+
+    fn initialization_warning(&self) -> Option<String> {
+        let warnings: Vec<String> = self
+            .ambients
+            .iter()
+            .enumerate()
+            .filter_map(|(i, ambient)| {
+                let balance = StaticBalance::of(&self.config.vehicle, ambient).ok()?;
+                hover_beyond_force_bound(&balance, &self.config.controller).map(|why| {
+                    format!(
+                        "vehicle {i} (T_amb = {} K, p_amb = {} Pa): {why}",
+                        ambient.temperature_k, ambient.pressure_pa
+                    )
+                })
+            })
+            .collect();
+        let listed = warnings.len().min(MAX_VEHICLES_NAMED);
+        let more = match warnings.len() - listed {
+            0 => String::new(),
+            rest => format!("; and {rest} more vehicles"),
+        };
+        (!warnings.is_empty()).then(|| format!("{}{more} (vehicles counted from 0)", warnings[..listed].join("; ")))
     }
 
     fn revalidate(&mut self) -> Result<(), String> {
@@ -315,6 +375,18 @@ impl Model for EnsembleFmu {
                     "vehicle {i}: a saved rotor command is outside [0, {omega_max}] rad/s"
                 ));
             }
+        }
+        if self.thrust.len() != fresh.len() {
+            return Err(format!(
+                "the saved state has {} thrust watches for {} vehicles",
+                self.thrust.len(),
+                fresh.len()
+            ));
+        }
+        for (i, watch) in self.thrust.iter().enumerate() {
+            watch
+                .check_restored(fresh.start_time_s(), fresh.time_s())
+                .map_err(|e| format!("vehicle {i}: {e}"))?;
         }
         self.running = fresh;
         Ok(())
@@ -334,6 +406,25 @@ impl Model for EnsembleFmu {
          (fmi3EnterConfigurationMode, fmi3SetUInt64, fmi3ExitConfigurationMode), then the arrays with nValues = N (or 3 N for r, v, T_cmd, row-major). \
          Each vehicle's outputs equal those of HexaAirship at its ambient, bit for bit. A vehicle that diverges stops with its last good state, \
          diverged[i] turns true and the step returns a warning; the others fly on.</p>"
+    }
+}
+
+impl EnsembleFmu {
+    /// Observes vehicle `i`'s held vertical force command now (at the end of
+    /// a step, on the ensemble's clock): the warning of the step at which its
+    /// saturation becomes sustained.
+    fn watch_thrust(&mut self, vehicle: usize) -> Option<String> {
+        let time_s = self.running.time_s();
+        let force_max_3_n = self.config.controller.force_max_n[2];
+        let force_cmd_3_n = self.running.held_output(vehicle).force_cmd_g_n[2];
+        let watch = self.thrust.get_mut(vehicle)?;
+        match watch.observe(time_s, force_cmd_3_n, force_max_3_n) {
+            ThrustVerdict::Quiet => None,
+            ThrustVerdict::NewlyLost { saturated_since_s } => Some(
+                ThrustWatch::message(saturated_since_s, time_s, force_max_3_n)
+                    .replace("thrust_saturated is", "thrust_saturated[i] is"),
+            ),
+        }
     }
 }
 
@@ -366,6 +457,8 @@ impl CoSimulation for EnsembleFmu {
                     if let Err(why) = check_state(&self.running.state(i)) {
                         self.running.stop_vehicle(i, kept, t_s);
                         stopped.push(format!("vehicle {i}: {why}; it keeps its state of t = {t_s} s"));
+                    } else if let Some(why) = self.watch_thrust(i) {
+                        stopped.push(format!("vehicle {i}: {why}"));
                     }
                 }
             }
@@ -374,7 +467,7 @@ impl CoSimulation for EnsembleFmu {
             Ok(Outcome::Ok)
         } else {
             Ok(Outcome::Warning(format!(
-                "{} (vehicles counted from 0; diverged[i] is now true; the others fly on)",
+                "{} (vehicles counted from 0; diverged[i] or thrust_saturated[i] is now true as said; the others fly on)",
                 stopped.join("; ")
             )))
         }
