@@ -27,7 +27,7 @@ from hexa_uq.ensemble import (
     flights_of,
     record,
 )
-from hexa_uq.flight import DIVERGED, FAILED, OK, Ambient, RunSettings, Sample, Timing
+from hexa_uq.flight import ALTITUDE_LOST, DIVERGED, FAILED, OK, Ambient, RunSettings, Sample, Timing
 from hexa_uq.sampling import Box
 from hexa_uq.sensitivity import problem
 from hexa_uq.signals import STUDY
@@ -98,6 +98,18 @@ def test_a_diverged_vehicle_is_a_failed_sample_and_the_others_keep_their_records
     assert flights[0].history is not None and flights[2].history is not None
     assert np.array_equal(flights[0].history, histories[0]) and np.array_equal(flights[2].history, histories[2])
     assert flights[2].message == ""
+
+
+def test_regression_a_vehicle_that_lost_its_altitude_is_a_failed_mission_with_the_fmus_reason() -> None:
+    histories = np.zeros((3, 5, 2))
+    said = "vehicle 2: the vertical force command F_cmd_G[3] has been at its bound F_max[3] = 54.6 N since t = 3 s"
+    outcome = ChunkOutcome(histories, [None, None, None], [said], [None, None, 13.0])
+    flights = flights_of(samples(3), outcome)
+    assert [f.status for f in flights] == [OK, OK, ALTITUDE_LOST]
+    assert flights[2].history is None
+    message = flights[2].message
+    assert "mission failed (vehicle 2 of 3" in message and "by t = 13.00 s" in message, message
+    assert "thrust_saturated became true" in message and "F_max[3] = 54.6 N" in message, message
 
 
 def test_the_ensemble_refuses_a_controller_told_each_ambient(
@@ -174,7 +186,7 @@ class SteppedFake:
 def test_the_step_that_stops_a_vehicle_is_noted_and_the_recording_goes_on() -> None:
     layout = OutputLayout.of(fake_archive(), ("phi", "r[1]"), ())
     fake = SteppedFake(n=3, stops=2, at_step=4)
-    records, diverged_at = record(fake, layout, Timing(stop_s=0.1), 3)  # type: ignore[arg-type]
+    records, diverged_at, _ = record(fake, layout, Timing(stop_s=0.1), 3)  # type: ignore[arg-type]
     assert records.shape == (11, 3 * 4)
     assert np.array_equal(records[:, 0], np.arange(11.0))  # read after every step, stored at its instant
     assert diverged_at[:2] == [None, None]

@@ -116,23 +116,32 @@ def test_the_ensemble_gives_the_closed_loop_statistics_bit_for_bit(closed_loop: 
 
 
 def test_an_ambient_out_of_the_ensembles_range_fails_alone(tmp_path: Path) -> None:
-    rows = [("293.15", "101325"), ("-5", "90000"), ("303.15", "85000.5"), ("293.15", "nan")]
-    design = tmp_path / "doe.csv"
-    design.write_text("T_amb,p_amb\n" + "".join(f"{t},{p}\n" for t, p in rows))
-    out = tmp_path / "faults"
-    done = hexa_uq("mc", "--mode", "ensemble", "--samples", str(design), "--out", str(out), "--no-report")
-    assert done.returncode == 0, done.stderr
-    table = samples_table(out)
-    assert [r["status"] for r in table] == ["ok", "rejected", "ok", "rejected"]
-    assert "T_amb = -5.0" in table[1]["message"] and "declared range" in table[1]["message"], table[1]["message"]
-    assert "p_amb = nan" in table[3]["message"], table[3]["message"]
-    summary = json.loads((out / "summary.json").read_text())
-    assert (summary["samples"], summary["succeeded"], summary["excluded"]) == (4, 2, 2)
-    # The two that flew hold the altitude the static formula gives for their own ambient.
+    """The runner itself (a study refuses such rows before flying, see
+    test_uq_first_use.py): an out-of-range vehicle is rejected alone, the
+    others fly and hold the altitude the static formula gives."""
+    from hexa_uq.ensemble import EnsembleRunner
+    from hexa_uq.flight import Ambient, Sample
+    from hexa_uq.fmu import FmuArchive
+    from hexa_uq.metrics import sample_metrics
+
+    rows = [(293.15, 101325.0), (-5.0, 90000.0), (303.15, 85000.5), (293.15, float("nan"))]
+    samples = [Sample(i, Ambient(t, p)) for i, (t, p) in enumerate(rows)]
+    fmus = {model: FmuArchive(fmu_path(model)) for model in (ENSEMBLE, CLOSED_LOOP)}
+    runner = EnsembleRunner(fmus, RunSettings("ensemble", STUDY))
+    try:
+        flights = runner.fly_chunk(samples)
+    finally:
+        runner.close()
+    assert [f.status for f in flights] == ["ok", "rejected", "ok", "rejected"]
+    assert "T_amb = -5.0" in flights[1].message and "declared range" in flights[1].message, flights[1].message
+    assert "p_amb = nan" in flights[3].message, flights[3].message
     description = read_model_description(str(fmu_path(CLOSED_LOOP)))
-    for row in (table[0], table[2]):
-        expected = independent_offset(float(row["T_amb"]), float(row["p_amb"]), description)
-        assert abs(float(row["hold_offset_m"]) - expected) < 1e-3
+    for flight in (flights[0], flights[2]):
+        assert flight.history is not None
+        expected = independent_offset(
+            flight.sample.ambient.temperature_k, flight.sample.ambient.pressure_pa, description
+        )
+        assert abs(sample_metrics(flight.history, STUDY, expected).hold_offset_m - expected) < 1e-3
 
 
 def test_the_ensembles_own_messages_reach_the_study() -> None:
@@ -248,7 +257,8 @@ def hexa_uq(*args: str, **kwargs: Any) -> subprocess.CompletedProcess[str]:
 
 
 def test_a_samples_file_is_flown_row_for_row_and_a_bad_row_fails_alone(tmp_path: Path) -> None:
-    rows = [("293.15", "101325"), ("-5", "90000"), ("303.15", "85000.5")]
+    # Inside the declared ranges, refused by the FMU (hover speed above omega_max).
+    rows = [("293.15", "101325"), ("333.15", "50000"), ("303.15", "85000.5")]
     design = tmp_path / "doe.csv"
     design.write_text("T_amb,p_amb\n" + "".join(f"{t},{p}\n" for t, p in rows))
     out = tmp_path / "faults"
@@ -258,7 +268,7 @@ def test_a_samples_file_is_flown_row_for_row_and_a_bad_row_fails_alone(tmp_path:
     assert [(float(r["T_amb"]), float(r["p_amb"])) for r in table] == [(float(t), float(p)) for t, p in rows]
     assert [r["status"] for r in table] == ["ok", "rejected", "ok"]
     # The FMU's own message, captured from its logger.
-    assert "T_amb" in table[1]["message"] and "-5" in table[1]["message"], table[1]["message"]
+    assert "omega_max" in table[1]["message"], table[1]["message"]
     assert table[0]["message"] == table[2]["message"] == ""
     summary = json.loads((out / "summary.json").read_text())
     assert (summary["samples"], summary["succeeded"], summary["excluded"]) == (3, 2, 1)

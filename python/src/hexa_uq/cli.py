@@ -16,6 +16,7 @@ from .cosim import RECOMMENDED_STEP_S, STABLE_STEP_LIMIT_S
 from .flight import CONTROLLER_MEASURED, CONTROLLER_NOMINAL, RunSettings
 from .fmu import default_fmu_dir
 from .modes import MODES
+from .ranges import check_box
 from .sampling import P_RANGE_PA, SAMPLERS, T_RANGE_K, Box, draw, read_samples
 from .store import PlanMismatch
 
@@ -104,7 +105,7 @@ def parser() -> argparse.ArgumentParser:
 
     convergence = commands.add_parser(
         "convergence",
-        help="95 % band widths against the number of samples (up to 10^4) and Sobol' indices from a "
+        help="95 %% band widths against the number of samples (up to 10^4) and Sobol' indices from a "
         "Saltelli design of 4 N runs; default --mode ensemble",
     )
     add_flight_options(convergence)
@@ -143,13 +144,21 @@ def client_factory(args: argparse.Namespace) -> Callable[[], AbstractContextMana
     return partial(connect, args.workers, args.scheduler)
 
 
+def checked_box(args: argparse.Namespace) -> Box:
+    """The --T-range/--p-range box, refused (ValueError) unless it lies within
+    the ambient ranges the mode's FMU declares: nothing is flown otherwise."""
+    box = Box(tuple(args.T_range), tuple(args.p_range))
+    check_box(box, args.mode, args.fmu_dir or default_fmu_dir())
+    return box
+
+
 def run_mc(args: argparse.Namespace) -> None:
     from .study import Design, StudyPlan, run_study
 
     if args.samples is not None:
         design = Design(tuple(read_samples(args.samples)), {"file": str(args.samples)})
     else:
-        box = Box(tuple(args.T_range), tuple(args.p_range))
+        box = checked_box(args)
         source = {"sampler": args.sampler, "n": args.n, "seed": args.seed, "T_range_K": args.T_range}
         source["p_range_Pa"] = args.p_range
         design = Design(tuple(draw(args.sampler, args.n, args.seed, box)), source)
@@ -179,7 +188,7 @@ def run_convergence_command(args: argparse.Namespace) -> None:
         settings_from(args, signals.STUDY),
         client_factory(args),
         fmu_dir=args.fmu_dir or default_fmu_dir(),
-        box=Box(tuple(args.T_range), tuple(args.p_range)),
+        box=checked_box(args),
         n=args.n,
         base=args.base,
         seed=args.seed,
@@ -209,7 +218,7 @@ def main(argv: Sequence[str] | None = None) -> int:
                 args.out,
                 settings_from(args, signals.STUDY),
                 client_factory(args),
-                box=Box(tuple(args.T_range), tuple(args.p_range)),
+                box=checked_box(args),
                 base=args.base,
                 seed=args.seed,
                 fmu_dir=args.fmu_dir or default_fmu_dir(),

@@ -7,9 +7,22 @@ from __future__ import annotations
 from collections.abc import Mapping
 
 import numpy as np
+from fmpy.fmi1 import FMICallException
 from numpy.typing import NDArray
 
-from .flight import CONTROLLER_MEASURED, DIVERGED, FAILED, OK, Ambient, Flight, FmuFailure, RunSettings, Sample
+from .flight import (
+    ALTITUDE_LOST,
+    CONTROLLER_MEASURED,
+    DIVERGED,
+    FAILED,
+    OK,
+    THRUST_SATURATED,
+    Ambient,
+    Flight,
+    FmuFailure,
+    RunSettings,
+    Sample,
+)
 from .fmu import CLOSED_LOOP, FMI_DISCARD, FMI_WARNING, FmuArchive
 from .instance import ReusableInstance
 from .raw import value_references
@@ -29,6 +42,25 @@ def step_failure(call: str, status: int) -> FmuFailure:
     return FmuFailure(DIVERGED if status == FMI_DISCARD else FAILED, call, status)
 
 
+def altitude_lost_message(warnings: list[str], where: str = "") -> str:
+    """The reason of an `altitude_lost` flight: the FMU's own warnings (the
+    static hover check at initialization, the step that set the flag)."""
+    said = [w for w in warnings if "F_max[3]" in w]
+    reason = "; ".join(said) if said else "the vertical force command stayed at its bound F_max[3]"
+    return f"mission failed{where}: {THRUST_SATURATED} became true, the altitude could not be held: {reason}"
+
+
+def altitude_lost(instance: ReusableInstance) -> bool:
+    """The FMU's `thrust_saturated` at the end of the mission (it latches)."""
+    fmu = instance.fmu
+    if THRUST_SATURATED not in fmu.vr:
+        return False
+    try:
+        return bool(fmu.slave.getBoolean([fmu.vr[THRUST_SATURATED]])[0])
+    except FMICallException as e:
+        raise FmuFailure(FAILED, f"fmi2GetBoolean({THRUST_SATURATED})", int(e.status)) from e
+
+
 class ClosedLoopRunner:
     def __init__(self, fmus: Mapping[str, FmuArchive], settings: RunSettings) -> None:
         self.settings = settings
@@ -42,9 +74,12 @@ class ClosedLoopRunner:
                 values |= assumed_values(sample.ambient)
             self._instance.begin(values)
             history = self._record()
+            lost = altitude_lost(self._instance)
             self._instance.end()
         except FmuFailure as failure:
             return Flight(sample, failure.status, "; ".join(self._instance.problems()) or str(failure))
+        if lost:
+            return Flight(sample, ALTITUDE_LOST, altitude_lost_message(self._instance.warnings()))
         return Flight(sample, OK, history=history)
 
     def _record(self) -> NDArray[np.float64]:

@@ -15,9 +15,9 @@ from collections.abc import Mapping, Sequence
 import numpy as np
 from numpy.typing import NDArray
 
-from .closed_loop import ambient_values, assumed_values, step_failure
+from .closed_loop import altitude_lost, altitude_lost_message, ambient_values, assumed_values, step_failure
 from .connections import coupling
-from .flight import CONTROLLER_MEASURED, FAILED, OK, Flight, FmuFailure, RunSettings, Sample, Timing
+from .flight import ALTITUDE_LOST, CONTROLLER_MEASURED, FAILED, OK, Flight, FmuFailure, RunSettings, Sample, Timing
 from .fmu import CONTROLLER, FMI_WARNING, PLANT, FmuArchive, archive, fmu_path
 from .instance import ReusableInstance
 from .raw import reals, value_references
@@ -143,9 +143,14 @@ class CoSimRunner:
         try:
             self._sim.begin(plant_start, controller_start)
             history = self._sim.run(self.settings.step_s, self._steps, self._every, self.settings.signals)
+            lost = altitude_lost(self._sim.controller)
             self._sim.end()
         except FmuFailure as failure:
             return Flight(sample, failure.status, "; ".join(self._sim.problems()) or str(failure))
+        if lost:
+            return Flight(
+                sample, ALTITUDE_LOST, altitude_lost_message(self._sim.controller.warnings(), " (controller)")
+            )
         return Flight(sample, OK, history=history)
 
     def close(self) -> None:

@@ -24,13 +24,15 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
-from .closed_loop import ClosedLoopRunner
+from .closed_loop import ClosedLoopRunner, altitude_lost_message
 from .flight import (
+    ALTITUDE_LOST,
     CONTROLLER_MEASURED,
     DIVERGED,
     FAILED,
     OK,
     REJECTED,
+    THRUST_SATURATED,
     Ambient,
     Flight,
     RunSettings,
@@ -136,21 +138,26 @@ class ChunkOutcome:
     histories: NDArray[np.float64]  # [vehicle, instant, signal]
     diverged_at_s: list[float | None]  # the end of the step in which the vehicle diverged
     messages: list[str]  # the FMU's warnings during the run
+    altitude_lost_at_s: list[float | None] | None = None  # the end of the step that set thrust_saturated[i]
 
 
 def flights_of(samples: Sequence[Sample], outcome: ChunkOutcome) -> list[Flight]:
     """One record per vehicle: a vehicle that diverged is a failed sample
     (status `diverged`, the time and the FMU's words), the others complete."""
     flights = []
+    lost_at = outcome.altitude_lost_at_s or [None] * len(samples)
     for vehicle, sample in enumerate(samples):
-        stopped = outcome.diverged_at_s[vehicle]
-        if stopped is None:
-            flights.append(Flight(sample, OK, history=np.ascontiguousarray(outcome.histories[vehicle])))
-            continue
+        stopped, lost = outcome.diverged_at_s[vehicle], lost_at[vehicle]
         said = [m for m in outcome.messages if re.search(rf"\bvehicle {vehicle}\b", m, re.IGNORECASE)]
-        detail = f": {'; '.join(said)}" if said else ""
         where = f"vehicle {vehicle} of {len(samples)} in its ensemble chunk"
-        flights.append(Flight(sample, DIVERGED, f"{where} diverged by t = {stopped:.2f} s{detail}"))
+        if stopped is not None:
+            detail = f": {'; '.join(said)}" if said else ""
+            flights.append(Flight(sample, DIVERGED, f"{where} diverged by t = {stopped:.2f} s{detail}"))
+        elif lost is not None:
+            message = altitude_lost_message(said, f" ({where}, by t = {lost:.2f} s)")
+            flights.append(Flight(sample, ALTITUDE_LOST, message))
+        else:
+            flights.append(Flight(sample, OK, history=np.ascontiguousarray(outcome.histories[vehicle])))
     return flights
 
 
@@ -226,7 +233,7 @@ class EnsembleRunner:
             fmu.slave.exitInitializationMode()
         except Exception as e:
             raise EnsembleFailure(REJECTED, "setting up the ensemble", fmu.problems(), e) from e
-        records, diverged_at = record(fmu, self._layout, self.settings.timing, n)
+        records, diverged_at, lost_at = record(fmu, self._layout, self.settings.timing, n)
         try:
             fmu.slave.terminate()
         except Exception as e:
@@ -238,7 +245,7 @@ class EnsembleRunner:
             # One vehicle at a time: no third copy of the chunk's records.
             histories[vehicle][:, fmu_columns] = records[:, where]
             histories[vehicle][:, reference_columns] = reference
-        return ChunkOutcome(histories, diverged_at, fmu.warnings())
+        return ChunkOutcome(histories, diverged_at, fmu.warnings(), lost_at)
 
     def close(self) -> None:
         if self._fmu is not None:
@@ -246,12 +253,15 @@ class EnsembleRunner:
             self._fmu = None
 
 
-def record(fmu: Fmu3, layout: OutputLayout, timing: Timing, n: int) -> tuple[NDArray[np.float64], list[float | None]]:
+def record(
+    fmu: Fmu3, layout: OutputLayout, timing: Timing, n: int
+) -> tuple[NDArray[np.float64], list[float | None], list[float | None]]:
     """Step an initialized instance of `n` vehicles through the mission,
     reading the output arrays after every step (`records[k]`: the values at
-    instant k). A step that returns Warning may have stopped vehicles: the
-    `diverged` flags are read then, and each newly stopped vehicle noted with
-    the time at the end of that step."""
+    instant k). A step that returns Warning may have stopped vehicles or
+    found one that cannot hold its altitude: the `diverged` and
+    `thrust_saturated` flags are read then, and each newly flagged vehicle
+    noted with the time at the end of that step."""
     count = layout.values(n)
     records = np.empty((timing.outputs, count), dtype=np.float64)
     base, row_bytes = records.ctypes.data, records.strides[0]
@@ -259,6 +269,9 @@ def record(fmu: Fmu3, layout: OutputLayout, timing: Timing, n: int) -> tuple[NDA
     status_vr = value_references([fmu.vr[STATUS]])
     stopped = (ctypes.c_bool * n)()
     diverged_at: list[float | None] = [None] * n
+    lost_vr = value_references([fmu.vr[THRUST_SATURATED]]) if THRUST_SATURATED in fmu.vr else None
+    lost = (ctypes.c_bool * n)()
+    lost_at: list[float | None] = [None] * n
 
     def note_stopped(at_s: float) -> None:
         if fmu.get_boolean(fmu.instance, status_vr, 1, ctypes.addressof(stopped), n) > FMI_WARNING:
@@ -266,6 +279,13 @@ def record(fmu: Fmu3, layout: OutputLayout, timing: Timing, n: int) -> tuple[NDA
         for i in range(n):
             if stopped[i] and diverged_at[i] is None:
                 diverged_at[i] = at_s
+        if lost_vr is None:
+            return
+        if fmu.get_boolean(fmu.instance, lost_vr, 1, ctypes.addressof(lost), n) > FMI_WARNING:
+            raise EnsembleFailure(FAILED, f"fmi3GetBoolean({THRUST_SATURATED})", fmu.problems())
+        for i in range(n):
+            if lost[i] and lost_at[i] is None:
+                lost_at[i] = at_s
 
     get, step, instance, dt = fmu.get_float64, fmu.step, fmu.instance, timing.output_interval_s
     if (status := get(instance, vrs, len(vrs), base, count)) > FMI_WARNING:
@@ -280,7 +300,7 @@ def record(fmu: Fmu3, layout: OutputLayout, timing: Timing, n: int) -> tuple[NDA
         if (status := get(instance, vrs, len(vrs), base + k * row_bytes, count)) > FMI_WARNING:
             raise EnsembleFailure(FAILED, f"fmi3GetFloat64 returned {status}", fmu.problems())
     note_stopped(timing.stop_s)  # a vehicle that stopped without a warning (the FMU promises none)
-    return records, diverged_at
+    return records, diverged_at, lost_at
 
 
 class EnsembleFailure(Exception):

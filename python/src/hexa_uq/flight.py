@@ -13,6 +13,10 @@ OK = "ok"
 REJECTED = "rejected"  # the FMU refused the start values (fmi2Error before the first step)
 DIVERGED = "diverged"  # a step returned fmi2Discard: the state stopped being finite
 FAILED = "failed"  # any other error status during the run
+# The mission could not be flown: the FMU's `thrust_saturated` turned true (the
+# vertical force command stayed at its bound F_max[3]; the altitude cannot be held).
+ALTITUDE_LOST = "altitude_lost"
+THRUST_SATURATED = "thrust_saturated"  # the FMUs' Boolean output of that verdict
 
 CONTROLLER_NOMINAL = "nominal"  # the controller keeps T_nom, p_nom (the paper)
 CONTROLLER_MEASURED = "measured"  # the controller is told the true T, p

@@ -175,6 +175,10 @@ class Fmu:
         """Messages logged at fmi2Discard or worse, from entry `since` on."""
         return [m for s, _, m in self.messages[since:] if s >= FMI_DISCARD]
 
+    def warnings(self, since: int = 0) -> list[str]:
+        """Messages logged at fmi2Warning, from entry `since` on."""
+        return [m for s, _, m in self.messages[since:] if s == FMI_WARNING]
+
 
 def status_of(call: Callable[..., object], *args: object) -> int:
     """The FMI status of a call that FMPy would raise on."""

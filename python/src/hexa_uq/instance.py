@@ -46,6 +46,10 @@ class ReusableInstance:
     def end(self) -> None:
         self._call(FAILED, "fmi2Terminate", self.fmu.slave.terminate)
 
+    def warnings(self) -> list[str]:
+        """What the FMU logged at fmi2Warning since `begin`."""
+        return self.fmu.warnings()
+
     def problems(self) -> list[str]:
         """What the FMU logged at fmi2Discard or worse since `begin`."""
         return self.fmu.problems()

@@ -23,7 +23,7 @@ from numpy.typing import NDArray
 from zarr.codecs import BloscCodec
 
 from .buoyancy import HoldOffsetModel
-from .flight import CONTROLLER_MEASURED, Flight, RunSettings
+from .flight import ALTITUDE_LOST, CONTROLLER_MEASURED, Flight, RunSettings
 from .metrics import METRIC_NAMES, SampleMetrics, columns, sample_metrics
 from .signals import ATTITUDE, FORCE_COMMAND, LIFT, POSITION, STATISTICS, TORQUE_COMMAND
 from .statistics import PERCENTILES, Bands, bands, convergence_metric
@@ -111,6 +111,8 @@ def summarize(
         "succeeded": len(good),
         "excluded": len(excluded),
         "excluded_samples": [{"index": f.sample.index, "status": f.status, "message": f.message} for f in excluded],
+        # Missions that flew but could not hold their altitude (the FMU's thrust_saturated): failed, not noise.
+        "failed_missions": sum(f.status == ALTITUDE_LOST for f in flights),
         "percentiles": list(PERCENTILES),
         "percentile_method": "numpy.percentile, method='linear' (the default)",
         "spread_95": {

@@ -134,6 +134,13 @@ def render(
         f"{s['samples']} samples, {s['succeeded']} succeeded, **{s['excluded']} excluded** from the statistics.",
         "",
     ]
+    if s.get("failed_missions"):
+        lines += [
+            f"**{s['failed_missions']} mission(s) failed**: status `altitude_lost`, the FMU's `thrust_saturated` "
+            "turned true (the vertical force command stayed at its bound F_max[3]: at that ambient the vehicle "
+            "cannot hold its altitude). They are listed below and excluded from the statistics.",
+            "",
+        ]
     if s["excluded_samples"]:
         lines += ["| excluded sample | status | FMU message |", "|---|---|---|"]
         lines += [f"| {e['index']} | {e['status']} | {e['message']} |" for e in s["excluded_samples"]]

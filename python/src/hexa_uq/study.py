@@ -24,6 +24,7 @@ from .ensemble import MEASURED_REFUSAL, default_chunk
 from .flight import CONTROLLER_MEASURED, CONTROLLER_NOMINAL, RunSettings, Sample
 from .fmu import FmuArchive, fmu_path
 from .modes import MODES
+from .ranges import check_samples, descriptions_of
 from .store import StudyStore, atomic_write
 
 
@@ -126,6 +127,7 @@ def run_study(
         if not path.is_file():
             raise FileNotFoundError(f"{path} not found: build the FMUs with `make fmus` or pass --fmu-dir")
     fmus = {model: FmuArchive(path) for model, path in files.items()}
+    check_samples(plan.design.samples, descriptions_of(fmus))
     store = StudyStore(directory, plan.settings.signals)
     notice = store.prepare(plan_record(plan, fmus), restart)
     done = store.finished()
