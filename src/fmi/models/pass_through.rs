@@ -14,8 +14,9 @@ use crate::fmi::core::{
 };
 use serde::{Deserialize, Serialize};
 
-/// Number of outputs, and of inputs: `HexaAirship`'s output count (a test
-/// keeps the two equal).
+/// Number of outputs, and of inputs: `HexaAirship`'s count of Real outputs
+/// (a test keeps the two equal; its one Boolean output, `thrust_saturated`,
+/// is not mirrored).
 pub const PASS_THROUGH_WIDTH: usize = 45;
 
 /// Largest magnitude accepted on an input (a declared range, so that no
@@ -112,12 +113,14 @@ mod tests {
 
     #[test]
     fn as_many_outputs_as_the_airship() {
+        // The Real outputs: the Boolean thrust_saturated is one value of another type.
         let count = |causality| {
             let airship = ClosedLoopFmu::build_table().unwrap();
             airship
                 .scalars()
                 .iter()
-                .filter(|s| airship.variables()[s.variable].causality == causality)
+                .map(|s| &airship.variables()[s.variable])
+                .filter(|v| v.causality == causality && matches!(v.kind, crate::fmi::core::Kind::Real { .. }))
                 .count()
         };
         assert_eq!(count(Causality::Output), PASS_THROUGH_WIDTH);
