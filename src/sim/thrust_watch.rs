@@ -85,8 +85,8 @@ impl ThrustWatch {
     /// The message of a [`ThrustVerdict::NewlyLost`] at `time_s`.
     pub fn message(saturated_since_s: f64, time_s: f64, force_max_3_n: f64) -> String {
         format!(
-            "the vertical force command F_cmd_G[3] has been at its bound F_max[3] = {force_max_3_n} N since t = {saturated_since_s} s \
-             ({} s, at least {SUSTAINED_SATURATION_S} s): the altitude cannot be held (the vehicle needs more thrust than F_max[3] at this ambient); \
+            "the vertical force command F_cmd_G[3] has been at its bound F_max[3] = {force_max_3_n} N since t = {saturated_since_s:.3} s \
+             ({:.3} s, at least {SUSTAINED_SATURATION_S} s): the altitude cannot be held (the vehicle needs more thrust than F_max[3] at this ambient); \
              thrust_saturated is now true",
             time_s - saturated_since_s
         )
