@@ -38,6 +38,7 @@ pub const PLATFORMS: [Platform; 3] = [
 ];
 
 /// A platform with the bytes of its build of the cdylib.
+#[derive(Debug)]
 pub struct PlatformBinary {
     pub platform: &'static Platform,
     pub bytes: Vec<u8>,
