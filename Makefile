@@ -142,10 +142,11 @@ importer-test: fmus venv mission-bin rust-fmi-test c-harness-test
 ## platform-test: every platform binary of dist's archives flown through the whole mission by the
 ## C master of tests/platforms (FMI 2.0 and 3.0: the closed loop, the pair at 1 ms, the plant's
 ## model exchange, the ensemble; bad input): Windows under wine, aarch64 under qemu, compared with
-## Linux x86-64; the DLL's imports and exports, the aarch64 library's glibc needs.
+## Linux x86-64; the DLL's imports and exports, the aarch64 library's glibc needs. Needs root (as
+## CI runs): apt-get and debootstrap for the runners, unshare, mount and chroot for wine.
 platform-test: dist venv mission-bin platform-masters
-	HEXA_WINE_ROOT="$$(tools/ensure-platform-runners.sh)" $(PYTHON) -m pytest tests/importers/test_platforms.py -q \
-		-p no:cacheprovider --durations=5
+	root="$$(tools/ensure-platform-runners.sh)" && HEXA_WINE_ROOT="$$root" $(PYTHON) -m pytest \
+		tests/importers/test_platforms.py -q -p no:cacheprovider --durations=5
 
 ## platform-masters: the C master of tests/platforms built for each platform by zig cc.
 platform-masters: build-tools

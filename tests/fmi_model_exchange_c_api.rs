@@ -614,3 +614,37 @@ fn regression_me_unevaluable_states_are_discarded_at_the_set_call_in_both_versio
         assert!(discarded3, "{what}: {:?}", me3.log.borrow());
     }
 }
+
+/// A state vector the model-exchange domain takes (a rotor speed 5 % above
+/// `k_omega omega_max`, an integrator's overshoot inside the margin) also
+/// restores from its serialized FMU state: the restore check of the plant is
+/// the set call's, so a state the FMU accepted is never refused on its way
+/// back (the review of issue 18 found the two bounds apart: 1.1 and 1 + 1e-9).
+#[test]
+fn regression_an_accepted_model_exchange_state_restores_from_its_bytes() {
+    let mut me = Me2::new();
+    me.drive(State::ContinuousTimeMode);
+    let vr = [value_reference("k_omega"), value_reference("omega_max")];
+    let mut p = [0.0; 2];
+    let mut x = valid_state();
+    let mut back = [f64::NAN; N];
+    // SAFETY: a live instance; arrays as long as the counts passed; the
+    // states are freed by their instance.
+    unsafe {
+        ok2(fmi2GetReal(me.c, vr.as_ptr(), 2, p.as_mut_ptr()), "k_omega, omega_max");
+        x[13] = 1.05 * p[0] * p[1];
+        ok2(fmi2SetContinuousStates(me.c, x.as_ptr(), N), "an overshooting rotor");
+        let mut saved: Fmi2FmuState = std::ptr::null_mut();
+        ok2(fmi2GetFMUstate(me.c, &mut saved), "get state");
+        let mut size = 0;
+        ok2(fmi2SerializedFMUstateSize(me.c, saved, &mut size), "size");
+        let mut bytes = vec![0u8; size];
+        ok2(fmi2SerializeFMUstate(me.c, saved, bytes.as_mut_ptr().cast(), size), "serialize");
+        ok2(fmi2SetContinuousStates(me.c, valid_state().as_ptr(), N), "other states");
+        let mut restored: Fmi2FmuState = std::ptr::null_mut();
+        ok2(fmi2DeSerializeFMUstate(me.c, bytes.as_ptr().cast(), size, &mut restored), "deserialize");
+        ok2(fmi2SetFMUstate(me.c, restored), "restore");
+        ok2(fmi2GetContinuousStates(me.c, back.as_mut_ptr(), N), "states");
+    }
+    assert_eq!(back, x, "{:?}", me.log());
+}

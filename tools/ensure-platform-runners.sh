@@ -34,10 +34,8 @@ need_root() {
 apt_install() {
     need_root "apt-get install $*"
     export DEBIAN_FRONTEND=noninteractive
-    if [ ! -f /var/lib/apt/periodic/hexa-airship-updated ]; then
-        apt-get update -qq
-        mkdir -p /var/lib/apt/periodic && touch /var/lib/apt/periodic/hexa-airship-updated
-    fi
+    # Fresh package lists each time (installs are rare: once a machine).
+    apt-get update -qq
     apt-get install -y -qq --no-install-recommends "$@" >/dev/null
 }
 

@@ -13,6 +13,7 @@
 //! and 7, Bounds).
 
 use serde::{Deserialize, Serialize};
+use crate::numerics::short;
 
 /// How long the vertical force command must stay at `F_max_3` without a
 /// break for the altitude to count as lost, s.
@@ -75,9 +76,13 @@ impl ThrustWatch {
         if since_ok && lost_ok {
             Ok(())
         } else {
+            let shown = |t: Option<f64>| t.map_or_else(|| "none".to_string(), short);
             Err(format!(
-                "the saved thrust-saturation times ({:?}, {:?}) do not lie within the run [{start_s}, {now_s}] s",
-                self.saturated_since_s, self.lost_at_s
+                "the saved thrust-saturation times ({}, {}) do not lie within the run [{}, {}] s",
+                shown(self.saturated_since_s),
+                shown(self.lost_at_s),
+                short(start_s),
+                short(now_s)
             ))
         }
     }

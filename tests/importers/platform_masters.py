@@ -8,6 +8,7 @@ from __future__ import annotations
 import enum
 import functools
 import os
+import shutil
 import subprocess
 import zipfile
 from dataclasses import dataclass
@@ -61,6 +62,7 @@ def wine_prefix() -> list[str]:
     is mounted at its own path, so that paths on both sides are the same."""
     root = os.environ.get("HEXA_WINE_ROOT")
     assert root, "HEXA_WINE_ROOT is not set: run the platform tests through `make platform-test`"
+    assert os.geteuid() == 0, "the wine runs need root (unshare, mount, chroot), as `make platform-test` says"
     script = (
         'mount -t proc proc "$R/proc" && mkdir -p "$R$W" && mount --bind "$W" "$R$W" && '
         'exec chroot "$R" env HOME=/root XDG_RUNTIME_DIR=/tmp WINEDEBUG=-all "WINEDLLOVERRIDES=mscoree,mshtml=" '
@@ -77,6 +79,7 @@ def archive(model: str, version: Version) -> Path:
 def extracted(model: str, version: Version) -> Path:
     """The dist archive of `model` extracted under target/platforms/fmus/."""
     directory = WORK_DIR / "fmus" / ("fmi2" if version is Version.FMI2 else "fmi3") / model
+    shutil.rmtree(directory, ignore_errors=True)  # nothing of an earlier archive stays
     with zipfile.ZipFile(archive(model, version)) as fmu:
         fmu.extractall(directory)
     return directory

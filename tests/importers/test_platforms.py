@@ -21,7 +21,7 @@ import zipfile
 import numpy as np
 import pytest
 
-from nominal import CLOSED_LOOP, CONTROLLER, ENSEMBLE, FMU_DIR, PLANT, Ambient, Version, core_nominal_run, fmu_path
+from nominal import CLOSED_LOOP, CONTROLLER, ENSEMBLE, PLANT, Ambient, Version, core_nominal_run, fmu_path
 from platform_masters import (
     AMBIENT,
     DIST_DIR,
@@ -115,7 +115,7 @@ def test_a_foreign_platform_flies_as_linux_x86_64(case: tuple[Platform, Version,
 
 
 @pytest.mark.parametrize("platform", FOREIGN, ids=lambda p: p.value)
-def test_the_ensemble_flew_on_threads_and_every_vehicle_reached_the_end(platform: Platform) -> None:
+def test_every_ensemble_vehicle_reached_the_end_at_its_own_ambient(platform: Platform) -> None:
     rows = flight(platform, Version.FMI3, Scenario.ENSEMBLE).rows
     final = rows[-1, 1:]
     altitudes = final[: 3 * ENSEMBLE_VEHICLES].reshape(ENSEMBLE_VEHICLES, 3)[:, 2]
@@ -221,11 +221,10 @@ def test_the_dll_imports_only_windows_own_dlls_and_exports_every_fmi_function(
     assert not any("gcc" in n.lower() or "stdc++" in n.lower() or "pthread" in n.lower() for n in imported)
     # Every fmi2*/fmi3* function the Linux library exports, the DLL exports.
     exported = set(re.findall(r"\]\s+(fmi[23]\w+)$", headers, flags=re.MULTILINE))
-    linux = FMU_DIR / "linux-library.so"
+    linux = path.with_name("HexaAirship.so")
     with zipfile.ZipFile(fmu_path(CLOSED_LOOP)) as fmu:
         linux.write_bytes(fmu.read(f"binaries/linux64/{CLOSED_LOOP}.so"))
     linux_exports = set(re.findall(r"\s(fmi[23]\w+)$", objdump(str(linux), "-T"), flags=re.MULTILINE))
-    linux.unlink()
     assert len([e for e in linux_exports if e.startswith("fmi2")]) == 44
     assert len([e for e in linux_exports if e.startswith("fmi3")]) == 75
     assert exported == linux_exports

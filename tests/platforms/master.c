@@ -1,7 +1,7 @@
 /*
  * A small FMI master in C, built for every platform the FMUs ship (Linux
  * x86-64, Windows x86-64, Linux aarch64) and run there natively, under wine
- * or under qemu by tests/platforms/test_platforms.py. It knows FMI, not the
+ * or under qemu by tests/importers/test_platforms.py. It knows FMI, not the
  * airship: the test reads each modelDescription.xml and passes value
  * references, tokens and start values as `key=value` arguments.
  *
@@ -551,6 +551,7 @@ static void pair(bool model_exchange) {
                "connections of unequal length"))
         return;
     Unit plant, controller;
+    memset(&controller, 0, sizeof controller); /* closed below even if the plant did not open */
     bool ok = open_unit(&plant, "plant", model_exchange, stop) && open_unit(&controller, "controller", false, stop);
     size_t nx = plant.n_states;
     double x[64], k1[64], k2[64], k3[64], k4[64], stage[64];

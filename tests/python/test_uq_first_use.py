@@ -105,3 +105,19 @@ def test_regression_an_unflyable_ambient_is_recorded_as_a_failed_mission(mode: s
     assert summary["excluded_samples"][0]["status"] == "altitude_lost"
     report = (out / "report.md").read_text()
     assert "**1 mission(s) failed**" in report and "altitude_lost" in report, report[:2000]
+
+
+def test_the_declared_range_is_what_every_fmu_accepts() -> None:
+    """Two FMUs declaring overlapping ranges of the same width: the study may only use their
+    intersection (a value inside one and outside the other is refused by that one)."""
+    from types import SimpleNamespace
+
+    from hexa_uq.ranges import declared_ranges
+
+    def description(model: str, low: float, high: float) -> Any:
+        variable = SimpleNamespace(name="T_amb", min=str(low), max=str(high))
+        return SimpleNamespace(coSimulation=SimpleNamespace(modelIdentifier=model), modelVariables=[variable])
+
+    ranges = declared_ranges([description("A", 250.0, 300.0), description("B", 260.0, 310.0)])
+    assert (ranges["T_amb"].low, ranges["T_amb"].high) == (260.0, 300.0)
+    assert not ranges["T_amb"].contains(255.0) and not ranges["T_amb"].contains(305.0)

@@ -37,8 +37,9 @@ class DeclaredRange:
 
 
 def declared_ranges(descriptions: Iterable[Any]) -> dict[str, DeclaredRange]:
-    """The tightest declared range of each ambient variable over the model
-    descriptions (FMPy's) that have it."""
+    """The declared range of each ambient variable that every model
+    description (FMPy's) having it accepts: the intersection of their ranges,
+    named after the last FMU that narrowed it."""
     ranges: dict[str, DeclaredRange] = {}
     for description in descriptions:
         model = description.coSimulation.modelIdentifier
@@ -50,8 +51,10 @@ def declared_ranges(descriptions: Iterable[Any]) -> dict[str, DeclaredRange]:
             low = float(variable.min) if variable.min is not None else -math.inf
             high = float(variable.max) if variable.max is not None else math.inf
             known = ranges.get(name)
-            if known is None or high - low < known.high - known.low:
+            if known is None:
                 ranges[name] = DeclaredRange(name, unit, low, high, model)
+            elif low > known.low or high < known.high:
+                ranges[name] = DeclaredRange(name, unit, max(low, known.low), min(high, known.high), model)
     return ranges
 
 

@@ -12,7 +12,7 @@ use super::logging::Category;
 use super::model::ModelExchange;
 use super::session::{ModelState, Session};
 use super::status::Status;
-use crate::numerics::short;
+use crate::numerics::{is_close, short};
 
 /// What an event-mode update reports (the same five answers in FMI 2.0
 /// `fmi2EventInfo` and FMI 3.0 `fmi3UpdateDiscreteStates`).
@@ -97,7 +97,8 @@ impl<M: ModelExchange> ExchangeInstance for Session<M> {
         // The independent variable lives on [tStart, tStop] (FMI 2.0.4
         // section 3.1, FMI 3.0 section 3.1): no time before the start.
         let start_s = self.start_time_s();
-        if time_s < start_s {
+        // An instant the clock rule calls the start (an integrator's rounding) is the start.
+        if time_s < start_s && !is_close(time_s, start_s) {
             return self.fail(&format!(
                 "{function}: time {} s is before the start time {} s of the run",
                 short(time_s),

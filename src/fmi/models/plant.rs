@@ -2,7 +2,7 @@
 
 use super::attitude_outputs::AttitudeOutputs;
 use super::blocks::{
-    ROTOR_COMMAND_RANGE_RAD_S, ambient_parameters, check_integration_step, check_restored_state, check_state,
+    ROTOR_COMMAND_RANGE_RAD_S, ambient_parameters, check_integration_step, check_state,
     disturbance_inputs, integration_step_parameter, mission_parameters, plant_outputs, vehicle_parameters,
 };
 use crate::control::Mission;
@@ -262,9 +262,13 @@ impl Model for PlantFmu {
         Ok(())
     }
 
+    /// A restored state must lie in the domain a master may set (the
+    /// model-exchange states' [`check_exchange_state`], which takes in the
+    /// co-simulation's own `check_restored_state`), so that a state the FMU
+    /// accepted always restores from its bytes.
     fn revalidate(&mut self) -> Result<(), String> {
         self.rebuild()?;
-        check_restored_state(&self.state, &self.vehicle)
+        check_exchange_state(&self.state, &self.vehicle)
     }
 
     fn apply_tunables(&mut self) -> Result<(), String> {
