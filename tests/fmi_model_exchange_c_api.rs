@@ -639,10 +639,16 @@ fn regression_an_accepted_model_exchange_state_restores_from_its_bytes() {
         let mut size = 0;
         ok2(fmi2SerializedFMUstateSize(me.c, saved, &mut size), "size");
         let mut bytes = vec![0u8; size];
-        ok2(fmi2SerializeFMUstate(me.c, saved, bytes.as_mut_ptr().cast(), size), "serialize");
+        ok2(
+            fmi2SerializeFMUstate(me.c, saved, bytes.as_mut_ptr().cast(), size),
+            "serialize",
+        );
         ok2(fmi2SetContinuousStates(me.c, valid_state().as_ptr(), N), "other states");
         let mut restored: Fmi2FmuState = std::ptr::null_mut();
-        ok2(fmi2DeSerializeFMUstate(me.c, bytes.as_ptr().cast(), size, &mut restored), "deserialize");
+        ok2(
+            fmi2DeSerializeFMUstate(me.c, bytes.as_ptr().cast(), size, &mut restored),
+            "deserialize",
+        );
         ok2(fmi2SetFMUstate(me.c, restored), "restore");
         ok2(fmi2GetContinuousStates(me.c, back.as_mut_ptr(), N), "states");
     }

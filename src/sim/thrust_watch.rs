@@ -12,8 +12,8 @@
 //! `F_max_3` allows: the altitude cannot be held (docs/model.md sections 2
 //! and 7, Bounds).
 
-use serde::{Deserialize, Serialize};
 use crate::numerics::short;
+use serde::{Deserialize, Serialize};
 
 /// How long the vertical force command must stay at `F_max_3` without a
 /// break for the altitude to count as lost, s.

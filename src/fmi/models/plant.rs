@@ -2,8 +2,8 @@
 
 use super::attitude_outputs::AttitudeOutputs;
 use super::blocks::{
-    ROTOR_COMMAND_RANGE_RAD_S, ambient_parameters, check_integration_step, check_state,
-    disturbance_inputs, integration_step_parameter, mission_parameters, plant_outputs, vehicle_parameters,
+    ROTOR_COMMAND_RANGE_RAD_S, ambient_parameters, check_integration_step, check_state, disturbance_inputs,
+    integration_step_parameter, mission_parameters, plant_outputs, vehicle_parameters,
 };
 use crate::control::Mission;
 use crate::fmi::core::{
