@@ -675,21 +675,7 @@ impl<M: 'static> TableBuilder<M> {
         description: &str,
         get: impl Fn(&M) -> bool + Send + Sync + 'static,
     ) -> u32 {
-        self.push(
-            Declaration {
-                name,
-                len: 1,
-                description,
-                causality: Causality::Output,
-                variability: Variability::Discrete,
-                initial: Some(Initial::Calculated),
-            },
-            Kind::Boolean {
-                start: None,
-                get: Box::new(move |m, _| get(m)),
-                set: None,
-            },
-        )[0]
+        self.discrete_boolean_output(name, description, move |m, _| get(m))
     }
 
     /// A Boolean output array `name[N]` (FMI 3.0), discrete.
@@ -701,7 +687,20 @@ impl<M: 'static> TableBuilder<M> {
         description: &str,
         get: impl Fn(&M, usize) -> bool + Send + Sync + 'static,
     ) -> u32 {
-        let vr = self.push(
+        let vr = self.discrete_boolean_output(name, description, get);
+        self.size_by(vr, rows_vr, 1, rows);
+        vr
+    }
+
+    /// One discrete Boolean output, calculated, read through `get` (model,
+    /// element index): what the scalar and the sized Boolean outputs share.
+    fn discrete_boolean_output(
+        &mut self,
+        name: &str,
+        description: &str,
+        get: impl Fn(&M, usize) -> bool + Send + Sync + 'static,
+    ) -> u32 {
+        self.push(
             Declaration {
                 name,
                 len: 1,
@@ -715,9 +714,7 @@ impl<M: 'static> TableBuilder<M> {
                 get: Box::new(get),
                 set: None,
             },
-        )[0];
-        self.size_by(vr, rows_vr, 1, rows);
-        vr
+        )[0]
     }
 
     /// Real locals `name[1..n]` (continuous, computed by the model), read by
