@@ -263,7 +263,7 @@ impl Model for PlantFmu {
     }
 
     /// A restored state must lie in the domain a master may set (the
-    /// model-exchange states' [`check_exchange_state`], which takes in the
+    /// model-exchange states' `check_exchange_state`, which takes in the
     /// co-simulation's own `check_restored_state`), so that a state the FMU
     /// accepted always restores from its bytes.
     fn revalidate(&mut self) -> Result<(), String> {
