@@ -95,7 +95,7 @@ fn check_exchange_state(state: &PlantState, vehicle: &VehicleParams) -> Result<(
     let norm = state.quaternion().norm();
     if !((1.0 - QUATERNION_NORM_TOLERANCE)..=(1.0 + QUATERNION_NORM_TOLERANCE)).contains(&norm) {
         return Err(format!(
-            "the attitude state q_state has norm {norm:.6e}, outside 1 +- {QUATERNION_NORM_TOLERANCE}: the integration has drifted (tighten the tolerance or shorten the step)"
+            "the attitude quaternion q_state has norm {norm:.6e}, outside 1 +- {QUATERNION_NORM_TOLERANCE}: the integration has drifted (tighten the tolerance or shorten the step)"
         ));
     }
     check_state(state)?;
