@@ -163,15 +163,6 @@ def arguments(scenario: Scenario, version: Version) -> list[str]:
     return [*units, *links, *mission, "rate=1000", "every=1000", f"record={plant.refs(RECORDED)}"]
 
 
-@dataclass(frozen=True)
-class Flight:
-    """One run of the master: its rows (time, values...) and what it printed."""
-
-    rows: np.ndarray
-    stdout: str
-    stderr: str
-
-
 def run_master(
     platform: Platform, version: Version, scenario: str, extra: list[str]
 ) -> subprocess.CompletedProcess[str]:
@@ -179,11 +170,12 @@ def run_master(
     return subprocess.run(command, capture_output=True, text=True, timeout=TIMEOUT_S, check=False)
 
 
-def fly(platform: Platform, version: Version, scenario: Scenario) -> Flight:
+def fly(platform: Platform, version: Version, scenario: Scenario) -> np.ndarray:
+    """The rows (time, values...) the master printed; every check it made passed."""
     done = run_master(platform, version, scenario.value, arguments(scenario, version))
     assert done.returncode == 0, (
         f"{platform.value} {version.value} {scenario.value}: exit {done.returncode}\n{done.stderr[-4000:]}"
     )
     assert done.stdout.splitlines()[-1].endswith(" 0 failed"), done.stdout[-2000:]
     rows = [[float(x) for x in line.split()[1:]] for line in done.stdout.splitlines() if line.startswith("row ")]
-    return Flight(np.asarray(rows, dtype=float), done.stdout, done.stderr)
+    return np.asarray(rows, dtype=float)

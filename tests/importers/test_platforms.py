@@ -14,6 +14,7 @@ the masters and the runners first."""
 
 from __future__ import annotations
 
+import functools
 import re
 import subprocess
 import zipfile
@@ -26,7 +27,6 @@ from platform_masters import (
     AMBIENT,
     DIST_DIR,
     ENSEMBLE_VEHICLES,
-    Flight,
     Platform,
     Scenario,
     archive,
@@ -50,15 +50,11 @@ POSITION_COLUMNS = slice(1, 4)
 # The bound is a thousand times that, and ten orders below what the mission can see.
 WINDOWS_TOLERANCE = 1e-12
 
-_flights: dict[tuple[Platform, Version, Scenario], Flight] = {}
 
-
-def flight(platform: Platform, version: Version, scenario: Scenario) -> Flight:
-    """Each flight once a session (the Linux x86-64 ones are every comparison's reference)."""
-    key = (platform, version, scenario)
-    if key not in _flights:
-        _flights[key] = fly(platform, version, scenario)
-    return _flights[key]
+@functools.cache
+def flight(platform: Platform, version: Version, scenario: Scenario) -> np.ndarray:
+    """Each flight's rows once a session (the Linux x86-64 ones are every comparison's reference)."""
+    return fly(platform, version, scenario)
 
 
 def cases() -> list[tuple[Platform, Version, Scenario]]:
@@ -84,7 +80,7 @@ def test_the_linux_master_flies_the_core_librarys_mission(version: Version) -> N
     """The reference of every comparison below is the mission itself: the C master's
     Linux x86-64 flight of HexaAirship equals `airship_mission`'s at every second."""
     core = core_nominal_run(Ambient(AMBIENT["T_amb"], AMBIENT["p_amb"]))
-    rows = flight(Platform.LINUX_X86_64, version, Scenario.ALONE).rows
+    rows = flight(Platform.LINUX_X86_64, version, Scenario.ALONE)
     at = np.searchsorted(core.time_s, rows[:, 0])
     assert np.array_equal(core.time_s[at], rows[:, 0])
     assert len(rows) == 151
@@ -94,8 +90,8 @@ def test_the_linux_master_flies_the_core_librarys_mission(version: Version) -> N
 @pytest.mark.parametrize("case", cases(), ids=case_id)
 def test_a_foreign_platform_flies_as_linux_x86_64(case: tuple[Platform, Version, Scenario]) -> None:
     platform, version, scenario = case
-    reference = flight(Platform.LINUX_X86_64, version, scenario).rows
-    rows = flight(platform, version, scenario).rows
+    reference = flight(Platform.LINUX_X86_64, version, scenario)
+    rows = flight(platform, version, scenario)
     # A row every second (the ensemble: every 10 s) from 0 to 150 s.
     assert rows.shape == reference.shape and rows.shape[0] == (16 if scenario is Scenario.ENSEMBLE else 151)
     assert np.array_equal(rows[:, 0], reference[:, 0])
@@ -116,7 +112,7 @@ def test_a_foreign_platform_flies_as_linux_x86_64(case: tuple[Platform, Version,
 
 @pytest.mark.parametrize("platform", FOREIGN, ids=lambda p: p.value)
 def test_every_ensemble_vehicle_reached_the_end_at_its_own_ambient(platform: Platform) -> None:
-    rows = flight(platform, Version.FMI3, Scenario.ENSEMBLE).rows
+    rows = flight(platform, Version.FMI3, Scenario.ENSEMBLE)
     final = rows[-1, 1:]
     altitudes = final[: 3 * ENSEMBLE_VEHICLES].reshape(ENSEMBLE_VEHICLES, 3)[:, 2]
     # P5 is 5 m up; the hold offset over the box runs from -2.07 to +0.55 m (docs/model.md section 9).
@@ -191,9 +187,9 @@ def test_the_ssps_fmus_are_the_flown_fmi2_archives() -> None:
             assert ssp.read(name) == archive(model, Version.FMI2).read_bytes()
 
 
-def windows_library(tmp_path_name: str = "HexaAirship") -> bytes:
+def windows_library() -> bytes:
     with zipfile.ZipFile(archive(CLOSED_LOOP, Version.FMI3)) as fmu:
-        return fmu.read(f"binaries/x86_64-windows/{tmp_path_name}.dll")
+        return fmu.read(f"binaries/x86_64-windows/{CLOSED_LOOP}.dll")
 
 
 def objdump(path: str, *options: str) -> str:
