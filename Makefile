@@ -73,7 +73,7 @@ test: lint rust-test python-test importer-test platform-test
 ## One compilation: the packaging tool is built for the portable target too (a glibc
 ## 2.17 binary runs here), so the FMUs cost no second build of the dependencies.
 fmus: build-tools
-	$(ZIGBUILD) -p hexa_airship -p hexa_airship_packaging --target $(PORTABLE_TARGET)
+	$(ZIGBUILD) -p hexa_airship -p hexa_airship_model -p hexa_airship_packaging --target $(PORTABLE_TARGET)
 	$(PORTABLE_DIR)/hexa_airship_packaging fmus $(FMU_DIR) x86_64-linux=$(PORTABLE_LIBRARY)
 
 ## dist: the distributable archives in target/dist/: every FMU (FMI 2.0 and 3.0, the ensemble

@@ -11,9 +11,9 @@ mod common;
 use common::fmu_driver::FmuRun;
 use criterion::{Criterion, black_box, criterion_group, criterion_main};
 use hexa_airship::fmi::{ClosedLoopFmu, PassThroughFmu};
-use hexa_airship::params::{Ambient, VehicleParams};
-use hexa_airship::physics::{Plant, PlantInput, PlantState};
-use hexa_airship::sim::{ClosedLoop, ClosedLoopConfig};
+use hexa_airship_model::params::{Ambient, VehicleParams};
+use hexa_airship_model::physics::{Plant, PlantInput, PlantState};
+use hexa_airship_model::sim::{ClosedLoop, ClosedLoopConfig};
 use nalgebra::Vector3;
 
 fn plant_derivative(c: &mut Criterion) {

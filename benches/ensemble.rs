@@ -5,8 +5,8 @@
 //! per second.
 
 use criterion::{BenchmarkId, Criterion, Throughput, black_box, criterion_group, criterion_main};
-use hexa_airship::params::Ambient;
-use hexa_airship::sim::{ClosedLoop, ClosedLoopConfig, Ensemble, InstructionSet};
+use hexa_airship_model::params::Ambient;
+use hexa_airship_model::sim::{ClosedLoop, ClosedLoopConfig, Ensemble, InstructionSet};
 use std::time::Duration;
 
 const MISSION_S: f64 = 150.0;

@@ -25,8 +25,8 @@ use hexa_airship::fmi::fmi3::entry::{
     fmi3SetUInt64,
 };
 use hexa_airship::fmi::fmi3::types::{Fmi3InstanceHandle, Fmi3Status};
-use hexa_airship::params::Ambient;
-use hexa_airship::sim::{ClosedLoop, ClosedLoopConfig, Ensemble, InstructionSet};
+use hexa_airship_model::params::Ambient;
+use hexa_airship_model::sim::{ClosedLoop, ClosedLoopConfig, Ensemble, InstructionSet};
 use std::ffi::CString;
 use std::time::Instant;
 

@@ -9,8 +9,8 @@
 //! the wall time and N / wall time. Also the program `tools/instruction_count.sh`
 //! counts (a short mission, so that callgrind finishes quickly).
 
-use hexa_airship::params::Ambient;
-use hexa_airship::sim::{ClosedLoopConfig, Ensemble, InstructionSet};
+use hexa_airship_model::params::Ambient;
+use hexa_airship_model::sim::{ClosedLoopConfig, Ensemble, InstructionSet};
 use std::time::Instant;
 
 fn main() {

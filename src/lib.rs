@@ -1,26 +1,15 @@
 //! # hexa_airship
 //!
-//! Plant, flight controller and mission of the hexa-rotor airship of
-//! dos Santos & Cunha Jr. (ISA Transactions, 2019), as specified in
-//! `docs/model.md`. Equation numbers `(n)` in the documentation are the paper's.
+//! The FMUs of the hexa-rotor airship of dos Santos & Cunha Jr. (ISA
+//! Transactions, 2019): the plant, the flight controller, the closed loop and
+//! the ensemble, in FMI 2.0 and FMI 3.0, over the model crate
+//! [`hexa_airship_model`] (`docs/model.md`), which knows no FMI.
 //!
-//! - [`physics`]: the plant, a pure state-derivative function (no FMI).
-//! - [`control`]: position and attitude laws, allocation, mission reference,
-//!   the sampled controller.
-//! - [`sim`]: the closed-loop simulation, and the ensemble of N vehicles in SIMD lanes.
-//! - [`numerics`]: RK4 and the one rule for comparing instants.
-//! - [`params`]: Table 1 and Table 2 parameter sets, validated.
-//! - [`frames`]: attitude conventions (1-2-3 Euler angles, quaternion).
-//! - [`fmi`]: the FMUs: a version-neutral core, the FMI 2.0 binding, the models.
+//! - [`fmi`]: the export layer: a version-neutral core, the FMI 2.0 and 3.0
+//!   bindings, the models and the documents they are described by.
 #![warn(missing_docs)]
-// The C entry points in `fmi` and the instruction-set dispatch of
-// `sim::ensemble` are the only unsafe code; they allow it where they need it.
+// Unsafe code is allowed only in the C entry points, where the master's
+// pointers arrive.
 #![deny(unsafe_code)]
 
-pub mod control;
 pub mod fmi;
-pub mod frames;
-pub mod numerics;
-pub mod params;
-pub mod physics;
-pub mod sim;

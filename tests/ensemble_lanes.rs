@@ -3,10 +3,10 @@
 //! every instruction set this processor has, and a diverging lane that leaves
 //! the others alone.
 
-use hexa_airship::control::ControllerOutput;
-use hexa_airship::params::Ambient;
-use hexa_airship::physics::PlantState;
-use hexa_airship::sim::{ClosedLoop, ClosedLoopConfig, Ensemble, InstructionSet, LANES, VehicleStatus};
+use hexa_airship_model::control::ControllerOutput;
+use hexa_airship_model::params::Ambient;
+use hexa_airship_model::physics::PlantState;
+use hexa_airship_model::sim::{ClosedLoop, ClosedLoopConfig, Ensemble, InstructionSet, LANES, VehicleStatus};
 
 /// Output instants, s: a master's rounded `0.1 + 0.2`, one between two
 /// controller samples, one in the second leg, the end of the 150 s mission.

@@ -10,7 +10,7 @@ use hexa_airship::fmi::PlantFmu;
 use hexa_airship::fmi::core::{
     Causality, ExchangeInstance, LogSink, Logger, Model, ModelExchange, ModelState, Session, Status,
 };
-use hexa_airship::frames::{Euler123, quaternion_from_attitude_matrix};
+use hexa_airship_model::frames::{Euler123, quaternion_from_attitude_matrix};
 use std::collections::BTreeSet;
 use std::sync::{Arc, Mutex};
 

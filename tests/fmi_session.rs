@@ -113,7 +113,7 @@ fn regression_the_controller_fmu_commits_its_sample_at_each_step() {
     // uses the commands of the previous sample. Before the first step they are
     // the equal hover commands (signed sum 0); after it, the committed ones.
     use hexa_airship::fmi::ControllerFmu;
-    use hexa_airship::physics::rotors::SPIN_SIGN;
+    use hexa_airship_model::physics::rotors::SPIN_SIGN;
     let (mut s, _) = session::<ControllerFmu>();
     let external = s.table().value_reference("use_external_reference").unwrap();
     assert_eq!(s.set_boolean("set", &[external], &[true]), Status::Ok);

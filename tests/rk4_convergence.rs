@@ -1,7 +1,7 @@
 //! RK4 convergence order of the closed loop: halving h divides the error by ~16.
 
-use hexa_airship::params::Ambient;
-use hexa_airship::sim::{ClosedLoop, ClosedLoopConfig};
+use hexa_airship_model::params::Ambient;
+use hexa_airship_model::sim::{ClosedLoop, ClosedLoopConfig};
 
 fn state_at(t: f64, h: f64) -> nalgebra::SVector<f64, 19> {
     // Controller sampled every 1 ms in every run; only the RK4 step changes.

@@ -1,8 +1,8 @@
 //! docs/model.md section 9 on the nominal mission: ramp-end lag, hover thrust and
 //! rotor speed, no overshoot, settling time, commands inside their bounds.
 
-use hexa_airship::params::Ambient;
-use hexa_airship::sim::{ClosedLoop, ClosedLoopConfig, History};
+use hexa_airship_model::params::Ambient;
+use hexa_airship_model::sim::{ClosedLoop, ClosedLoopConfig, History};
 use std::sync::OnceLock;
 
 /// The nominal run recorded every 10 ms (shared by the tests of this file).

@@ -1,10 +1,10 @@
 //! docs/model.md section 9 on long scenarios: steady ramp-following error, the
 //! altitude offset of a hold under non-nominal T and p, disturbance offsets.
 
-use hexa_airship::control::{Leg, Mission};
-use hexa_airship::params::{ATM_PA, Ambient, ZERO_CELSIUS_K};
-use hexa_airship::physics::Plant;
-use hexa_airship::sim::{ClosedLoop, ClosedLoopConfig};
+use hexa_airship_model::control::{Leg, Mission};
+use hexa_airship_model::params::{ATM_PA, Ambient, ZERO_CELSIUS_K};
+use hexa_airship_model::physics::Plant;
+use hexa_airship_model::sim::{ClosedLoop, ClosedLoopConfig};
 use nalgebra::Vector3;
 
 #[test]

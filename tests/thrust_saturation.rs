@@ -10,7 +10,7 @@
 
 use hexa_airship::fmi::core::{Model, ModelState, Session, Status};
 use hexa_airship::fmi::{ClosedLoopFmu, ControllerFmu, EnsembleFmu};
-use hexa_airship::sim::SUSTAINED_SATURATION_S;
+use hexa_airship_model::sim::SUSTAINED_SATURATION_S;
 
 mod support;
 use support::{Messages, session, vr};

@@ -21,8 +21,8 @@
 use flate2::Compression;
 use flate2::read::GzDecoder;
 use flate2::write::GzEncoder;
-use hexa_airship::params::Ambient;
-use hexa_airship::sim::{ClosedLoop, ClosedLoopConfig};
+use hexa_airship_model::params::Ambient;
+use hexa_airship_model::sim::{ClosedLoop, ClosedLoopConfig};
 use std::io::{Read, Write};
 use std::path::Path;
 

@@ -18,9 +18,9 @@ mod fmu_driver;
 
 use fmu_driver::FmuRun;
 use hexa_airship::fmi::{ClosedLoopFmu, PassThroughFmu};
-use hexa_airship::params::{Ambient, VehicleParams};
-use hexa_airship::physics::{Plant, PlantInput, PlantState};
-use hexa_airship::sim::{ClosedLoop, ClosedLoopConfig};
+use hexa_airship_model::params::{Ambient, VehicleParams};
+use hexa_airship_model::physics::{Plant, PlantInput, PlantState};
+use hexa_airship_model::sim::{ClosedLoop, ClosedLoopConfig};
 use nalgebra::Vector3;
 use std::hint::black_box;
 use std::process::ExitCode;

@@ -44,28 +44,28 @@ def pytest(*args: str) -> tuple[str, ...]:
 MUTATIONS = [
     Mutation(
         "a diverged vehicle takes its non-finite state",
-        "src/sim/ensemble.rs",
+        "model/src/sim/ensemble.rs",
         "*old = select(&take, new, old);",
         "*old = *new;",
         (cargo("--test", "ensemble_lanes", "diverg"),),
     ),
     Mutation(
         "a diverged vehicle keeps committing controller samples",
-        "src/sim/ensemble.rs",
+        "model/src/sim/ensemble.rs",
         "let flying = self.diverged_at_s.map(f64::is_nan);",
         "let flying = [true; LANES];",
         (cargo("--test", "ensemble_lanes", "diverg"),),
     ),
     Mutation(
         "the lanes of a group take their vehicles in the wrong order",
-        "src/sim/ensemble.rs",
+        "model/src/sim/ensemble.rs",
         "let plant = |lane: usize| &chunk[lane.min(chunk.len() - 1)];",
         "let plant = |lane: usize| &chunk[chunk.len() - 1 - lane.min(chunk.len() - 1)];",
         (cargo("--test", "ensemble_lanes", "bit_for_bit"),),
     ),
     Mutation(
         "rotor-gyroscopic term of (38) with the wrong sign",
-        "src/control/attitude.rs",
+        "model/src/control/attitude.rs",
         "om_x_j_om[0] + om[1] * gyro",
         "om_x_j_om[0] - om[1] * gyro",
         (cargo("--lib", "control::"),),
@@ -120,7 +120,7 @@ MUTATIONS = [
     ),
     Mutation(
         "time comparison without tolerance",
-        "src/numerics/time.rs",
+        "model/src/numerics/time.rs",
         "(a - b).abs() <= RELATIVE_TOLERANCE * a.abs().max(b.abs())",
         "a == b",
         (cargo("--lib", "numerics::"),),
@@ -144,14 +144,14 @@ MUTATIONS = [
     ),
     Mutation(
         "the controller's design model accepts a vehicle that cannot hover",
-        "src/control/controller.rs",
+        "model/src/control/controller.rs",
         "design.require_hover(v.omega_max_rad_s)?;",
         "let _ = design.require_hover(v.omega_max_rad_s);",
         (pytest("tests/python/test_bad_input.py", "-k", "rules_between"),),
     ),
     Mutation(
         "allocation falls back to zero commands on a singular geometry",
-        "src/control/allocation.rs",
+        "model/src/control/allocation.rs",
         ".filter(|p| p.iter().all(|x| x.is_finite()))",
         ".or(Some(Matrix6x4::zeros()))",
         (cargo("--lib", "allocation"),),

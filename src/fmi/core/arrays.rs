@@ -12,7 +12,7 @@ use super::model::Model;
 use super::session::{ModelState, Session};
 use super::status::Status;
 use super::table::{Causality, Kind, Variable};
-use crate::numerics::short;
+use hexa_airship_model::numerics::short;
 
 impl<M: Model> Session<M> {
     /// How many values `vrs` name together now (`Err`: the first unknown

@@ -12,7 +12,7 @@ use super::logging::Category;
 use super::model::ModelExchange;
 use super::session::{ModelState, Session};
 use super::status::Status;
-use crate::numerics::{is_close, short};
+use hexa_airship_model::numerics::{is_close, short};
 
 /// What an event-mode update reports (the same five answers in FMI 2.0
 /// `fmi2EventInfo` and FMI 3.0 `fmi3UpdateDiscreteStates`).

@@ -17,7 +17,7 @@ use super::logging::{Category, Logger};
 use super::model::{CoSimulation, Model, StepError};
 use super::status::{Outcome, Status};
 use super::table::{Causality, Kind, Variability, Variable, VariableTable};
-use crate::numerics::{is_close, short};
+use hexa_airship_model::numerics::{is_close, short};
 use std::sync::Arc;
 
 /// The states of the FMI state machines (the union of FMI 2.0's and 3.0's;

@@ -11,8 +11,8 @@
 //! state restored, a model-exchange state set): a stale memo is never used,
 //! only bypassed.
 
-use crate::frames::Euler123;
-use crate::physics::PlantState;
+use hexa_airship_model::frames::Euler123;
+use hexa_airship_model::physics::PlantState;
 
 /// The attitude outputs of one state, and the quaternion they belong to.
 #[derive(Debug, Clone, Copy, Default)]

@@ -2,12 +2,12 @@
 //! mission, and the plant's outputs. Each block names its variables once.
 
 use super::attitude_outputs::AttitudeOutputs;
-use crate::control::{ControllerOutput, Leg, Mission, Reference};
+use hexa_airship_model::control::{ControllerOutput, Leg, Mission, Reference};
 use crate::fmi::core::{DefaultExperiment, RealAttrs, Refs, TableBuilder, Variability};
-use crate::numerics::short;
-use crate::params::{Ambient, ControllerParams, VehicleParams};
-use crate::physics::{Plant, PlantInput, PlantState, StaticBalance};
-use crate::sim::{ClosedLoopConfig, SUSTAINED_SATURATION_S, ThrustWatch};
+use hexa_airship_model::numerics::short;
+use hexa_airship_model::params::{Ambient, ControllerParams, VehicleParams};
+use hexa_airship_model::physics::{Plant, PlantInput, PlantState, StaticBalance};
+use hexa_airship_model::sim::{ClosedLoopConfig, SUSTAINED_SATURATION_S, ThrustWatch};
 
 /// Accessor pair into a model's sub-structure.
 pub type Field<M, T> = (fn(&M) -> &T, fn(&mut M) -> &mut T);

@@ -8,9 +8,9 @@ use super::blocks::{
     reference_outputs, thrust_saturated_output,
 };
 use crate::fmi::core::{CoSimulation, DefaultExperiment, Model, Outcome, StepError, TableBuilder, VariableTable};
-use crate::params::Ambient;
-use crate::physics::PlantInput;
-use crate::sim::{ClosedLoop, ClosedLoopConfig, SimError, ThrustVerdict, ThrustWatch};
+use hexa_airship_model::params::Ambient;
+use hexa_airship_model::physics::PlantInput;
+use hexa_airship_model::sim::{ClosedLoop, ClosedLoopConfig, SimError, ThrustVerdict, ThrustWatch};
 use serde::{Deserialize, Serialize};
 
 /// The closed-loop FMU's data.

@@ -1,6 +1,6 @@
 //! `HexaAirshipEnsemble`: N `HexaAirship` closed loops at N ambients `(T, p)`
 //! in one FMI 3.0 co-simulation FMU, flown in lockstep by
-//! [`crate::sim::Ensemble`] (SIMD lanes, threads). The parameters other than
+//! [`hexa_airship_model::sim::Ensemble`] (SIMD lanes, threads). The parameters other than
 //! the ambient, the mission and the clock are shared; each vehicle's outputs
 //! are those of a `HexaAirship` at its `(T, p)`, bit for bit (docs/model.md
 //! sections 2 and 7).
@@ -21,13 +21,13 @@ use super::blocks::{
     FliesClosedLoop, MissionLegs, PRESSURE_RANGE_PA, TEMPERATURE_RANGE_K, check_integration_step, check_restored_state,
     check_state, closed_loop_parameters, hover_beyond_force_bound, thrust_saturated_description,
 };
-use crate::control::ControllerOutput;
+use hexa_airship_model::control::ControllerOutput;
 use crate::fmi::core::{
     CoSimulation, DefaultExperiment, Model, Outcome, RealAttrs, StepError, TableBuilder, Variability, VariableTable,
 };
-use crate::params::Ambient;
-use crate::physics::{PlantState, StaticBalance};
-use crate::sim::{ClosedLoopConfig, Ensemble, EnsembleDynamics, ThrustVerdict, ThrustWatch, VehicleStatus};
+use hexa_airship_model::params::Ambient;
+use hexa_airship_model::physics::{PlantState, StaticBalance};
+use hexa_airship_model::sim::{ClosedLoopConfig, Ensemble, EnsembleDynamics, ThrustVerdict, ThrustWatch, VehicleStatus};
 use serde::{Deserialize, Serialize};
 
 /// Declared range of `N`, the number of vehicles.
@@ -439,7 +439,7 @@ impl CoSimulation for EnsembleFmu {
         // HexaAirship's count for one vehicle, times the lane groups.
         let period = self.config.controller_period_s;
         let per_sample = (period / self.config.integration_step_s).ceil();
-        let groups = self.running.len().div_ceil(crate::sim::LANES) as f64;
+        let groups = self.running.len().div_ceil(hexa_airship_model::sim::LANES) as f64;
         ((dt_s / period).ceil() + 1.0) * per_sample * groups
     }
 

@@ -5,13 +5,13 @@ use super::blocks::{
     ROTOR_COMMAND_RANGE_RAD_S, ambient_parameters, check_integration_step, check_state, disturbance_inputs,
     integration_step_parameter, mission_parameters, plant_outputs, vehicle_parameters,
 };
-use crate::control::Mission;
+use hexa_airship_model::control::Mission;
 use crate::fmi::core::{
     CoSimulation, DefaultExperiment, ExchangeInstance, Model, ModelExchange, Outcome, RealAttrs, Session, StepError,
     TableBuilder, VariableTable,
 };
-use crate::params::{Ambient, VehicleParams};
-use crate::physics::{Plant, PlantInput, PlantState, STATE_DIM};
+use hexa_airship_model::params::{Ambient, VehicleParams};
+use hexa_airship_model::physics::{Plant, PlantInput, PlantState, STATE_DIM};
 use nalgebra::{SVector, Vector3};
 use serde::{Deserialize, Serialize};
 
@@ -357,7 +357,7 @@ impl ModelExchange for PlantFmu {
 #[allow(clippy::unwrap_used)]
 mod tests {
     use super::*;
-    use crate::numerics::rk4;
+    use hexa_airship_model::numerics::rk4;
 
     #[test]
     fn model_exchange_derivatives_are_the_plants_and_integrate_like_co_simulation() {

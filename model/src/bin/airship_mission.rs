@@ -8,8 +8,8 @@
 //! standard output. `--config` reads a JSON `ClosedLoopConfig` (any field left
 //! out takes the paper's value).
 
-use hexa_airship::params::Ambient;
-use hexa_airship::sim::{ClosedLoop, ClosedLoopConfig};
+use hexa_airship_model::params::Ambient;
+use hexa_airship_model::sim::{ClosedLoop, ClosedLoopConfig};
 use std::process::ExitCode;
 
 struct Args {
