@@ -219,7 +219,7 @@ c-harness-test: fmus venv
 FUZZ_SECONDS ?= 60
 FUZZ_JOBS ?= 1
 CARGO_FUZZ_VERSION := 0.13.2
-# -O: release without debug assertions (3x the executions; ASan stays on).
+# -O: release without debug assertions (more executions a second; ASan stays on).
 FUZZ_RUN := $(CARGO) +nightly fuzz run -O fmi2_calls
 FUZZ_PARALLEL := $(if $(filter-out 1,$(FUZZ_JOBS)),-jobs=$(FUZZ_JOBS) -workers=$(FUZZ_JOBS))
 fuzz: fuzz-tools
