@@ -30,15 +30,18 @@ from pathlib import Path
 from typing import Any
 
 from hexa_uq import signals
-from hexa_uq.cluster import connect
-from hexa_uq.cosim import CoSimulation
 from hexa_uq.flight import Ambient, RunSettings, Sample
-from hexa_uq.fmu import CLOSED_LOOP, CONTROLLER, PLANT, FmuArchive, default_fmu_dir, fmu_path
-from hexa_uq.instance import ReusableInstance
-from hexa_uq.modes import MODES
-from hexa_uq.raw import reals, value_references
-from hexa_uq.sampling import Box, draw
-from hexa_uq.study import Design, StudyPlan, run_study
+from hexa_uq.fmu.archive import CLOSED_LOOP, CONTROLLER, PLANT, FmuArchive, default_fmu_dir, fmu_path
+from hexa_uq.fmu.fmi2_raw import reals
+from hexa_uq.fmu.instance import ReusableInstance
+from hexa_uq.fmu.variables import references, value_references
+from hexa_uq.modes.cosim import CoSimulation
+from hexa_uq.modes.registry import MODES
+from hexa_uq.samplers.box import Box
+from hexa_uq.samplers.registry import draw
+from hexa_uq.study.cluster import connect
+from hexa_uq.study.design import Design
+from hexa_uq.study.pipeline import StudyPlan, run_study
 
 HEXA_UQ = Path(sys.executable).with_name("hexa-uq")
 NOMINAL = Ambient(293.15, 101325.0)
@@ -74,8 +77,8 @@ def per_step_closed_loop(fmus: dict[str, FmuArchive]) -> dict[str, float]:
     steps, dt = 15000, 0.01
     instance = ReusableInstance(fmus[CLOSED_LOOP], "bench")
     raw, slave = instance.raw, instance.fmu.slave
-    vrs = [instance.fmu.vr[s] for s in signals.STUDY]
-    vr_array, buffer = value_references(vrs), reals(len(vrs))
+    vrs = references(instance.fmu.vr, signals.STUDY)
+    vr_array, buffer = value_references(instance.fmu.vr, signals.STUDY), reals(len(vrs))
 
     def fmu_only() -> None:
         instance.begin({})
@@ -113,12 +116,12 @@ def per_step_cosim(fmus: dict[str, FmuArchive], seconds: float = 20.0) -> dict[s
         sim.run(step, steps, 10, signals.STUDY)
 
     p, c = sim.plant.fmu, sim.controller.fmu
-    state_out = [p.vr[link.source] for link in sim.pair.plant_to_controller]
-    state_in = [c.vr[link.target] for link in sim.pair.plant_to_controller]
-    command_out = [c.vr[link.source] for link in sim.pair.controller_to_plant]
-    command_in = [p.vr[link.target] for link in sim.pair.controller_to_plant]
-    plant_rec = [p.vr[s] for s in ("r[1]", "r[2]", "r[3]", "phi", "theta", "psi", "F_b")]
-    ctrl_rec = [c.vr[s] for s in ("F_cmd", "T_cmd[1]", "T_cmd[2]", "T_cmd[3]", "r_ref[1]", "r_ref[2]", "r_ref[3]")]
+    state_out = references(p.vr, [link.source for link in sim.pair.plant_to_controller])
+    state_in = references(c.vr, [link.target for link in sim.pair.plant_to_controller])
+    command_out = references(c.vr, [link.source for link in sim.pair.controller_to_plant])
+    command_in = references(p.vr, [link.target for link in sim.pair.controller_to_plant])
+    plant_signals, controller_signals = sim.split(signals.STUDY)
+    plant_rec, ctrl_rec = references(p.vr, plant_signals), references(c.vr, controller_signals)
 
     def fmpy_master() -> None:
         # The same exchange through FMPy's list-converting wrappers (the old tests/python/cosim.py).

@@ -38,7 +38,7 @@ def core_nominal_run() -> Callable[..., dict[str, np.ndarray]]:
 @pytest.fixture(scope="session")
 def dask_client() -> Iterator[Any]:
     """One LocalCluster (two single-threaded worker processes) for the in-process studies."""
-    from hexa_uq.cluster import connect
+    from hexa_uq.study.cluster import connect
 
     with connect(2, None) as client:
         yield client

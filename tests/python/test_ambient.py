@@ -3,7 +3,8 @@ they change the densities, the lift and the hold altitude as the physics says.""
 
 from __future__ import annotations
 
-from hexa_uq.fmu import CLOSED_LOOP, PLANT, Fmu
+from hexa_uq.fmu.archive import CLOSED_LOOP, PLANT
+from hexa_uq.fmu.fmi2 import Fmu
 
 R_AIR, R_HE, V, G, M_T, K1_Z = 286.9, 2077.0, 5.3, 9.81, 9.392, 0.7
 NOMINAL = (293.15, 101325.0)

@@ -12,18 +12,9 @@ import pytest
 from fmpy import simulate_fmu
 from fmpy.fmi2 import fmi2CallbackFunctions
 
-from hexa_uq.fmu import (
-    CLOSED_LOOP,
-    CONTROLLER,
-    FMI_DISCARD,
-    FMI_ERROR,
-    FMI_OK,
-    FMI_WARNING,
-    PLANT,
-    Fmu,
-    fmu_path,
-    status_of,
-)
+from hexa_uq.fmu.archive import CLOSED_LOOP, CONTROLLER, PLANT, fmu_path
+from hexa_uq.fmu.fmi2 import Fmu
+from hexa_uq.fmu.status import FMI_DISCARD, FMI_ERROR, FMI_OK, FMI_WARNING, status_of
 
 STATE = ["r[1]", "r[2]", "r[3]", "omega[1]", "psi"]
 

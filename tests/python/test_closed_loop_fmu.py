@@ -9,7 +9,7 @@ from functools import lru_cache
 import numpy as np
 from fmpy import simulate_fmu
 
-from hexa_uq.fmu import CLOSED_LOOP, fmu_path
+from hexa_uq.fmu.archive import CLOSED_LOOP, fmu_path
 
 # Core CSV column -> FMU variable.
 COLUMNS = {f"r{i}_m": f"r[{i}]" for i in (1, 2, 3)} | {f"v{i}_m_s": f"v[{i}]" for i in (1, 2, 3)}
@@ -93,7 +93,7 @@ def test_ambient_start_values_move_the_hold_altitude_as_predicted() -> None:
 def test_disturbance_inputs_shift_the_hold_by_f_over_m_k1() -> None:
     # A constant force F_dist in S_G balances the position law at an offset
     # F / (m K1) (m = m_t + rho_helium V, K1 = diag(0.5, 0.2, 0.7)).
-    from hexa_uq.fmu import Fmu
+    from hexa_uq.fmu.fmi2 import Fmu
 
     fmu = Fmu(CLOSED_LOOP).instantiate()
     fmu.slave.setupExperiment(startTime=0.0)
@@ -112,7 +112,7 @@ def test_disturbance_inputs_shift_the_hold_by_f_over_m_k1() -> None:
 def test_variable_communication_steps_give_the_same_trajectory() -> None:
     # canHandleVariableCommunicationStepSize: alternating 3 ms and 17 ms steps
     # land on the same controller grid as 10 ms steps.
-    from hexa_uq.fmu import Fmu
+    from hexa_uq.fmu.fmi2 import Fmu
 
     regular, irregular = Fmu(CLOSED_LOOP, "regular").start(), Fmu(CLOSED_LOOP, "irregular").start()
     for _ in range(1000):  # 20 s
@@ -136,7 +136,8 @@ def test_a_later_start_time_shifts_the_mission() -> None:
 
 
 def test_controller_follows_an_external_reference() -> None:
-    from hexa_uq.fmu import CONTROLLER, Fmu
+    from hexa_uq.fmu.archive import CONTROLLER
+    from hexa_uq.fmu.fmi2 import Fmu
 
     fmu = Fmu(CONTROLLER).instantiate()
     fmu.slave.setupExperiment(startTime=0.0)

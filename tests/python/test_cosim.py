@@ -9,8 +9,8 @@ from functools import lru_cache
 import numpy as np
 from fmpy import simulate_fmu
 
-from hexa_uq.cosim import RECORDED, co_simulate
-from hexa_uq.fmu import CLOSED_LOOP, fmu_path
+from hexa_uq.fmu.archive import CLOSED_LOOP, fmu_path
+from hexa_uq.modes.cosim import RECORDED, co_simulate
 
 
 @lru_cache(maxsize=None)

@@ -4,7 +4,9 @@ from __future__ import annotations
 
 import pytest
 
-from hexa_uq.fmu import CLOSED_LOOP, CONTROLLER, FMI_ERROR, PLANT, Fmu, status_of
+from hexa_uq.fmu.archive import CLOSED_LOOP, CONTROLLER, PLANT
+from hexa_uq.fmu.fmi2 import Fmu
+from hexa_uq.fmu.status import FMI_ERROR, status_of
 
 OUT = ["r[1]", "r[2]", "r[3]", "v[1]", "psi", "omega[1]", "omega_cmd[3]", "F_cmd", "T_cmd[2]"]
 

@@ -7,7 +7,8 @@ from __future__ import annotations
 from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
-from hexa_uq.fmu import CLOSED_LOOP, PLANT, Fmu
+from hexa_uq.fmu.archive import CLOSED_LOOP, PLANT
+from hexa_uq.fmu.fmi2 import Fmu
 
 PAGE = 4096
 OUT = ["r[1]", "r[2]", "r[3]", "psi", "omega[4]", "F_cmd"]

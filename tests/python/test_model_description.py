@@ -12,7 +12,7 @@ import pytest
 from fmpy import read_model_description
 from fmpy.validation import validate_fmu
 
-from hexa_uq.fmu import CLOSED_LOOP, CONTROLLER, PLANT, fmu_path
+from hexa_uq.fmu.archive import CLOSED_LOOP, CONTROLLER, PLANT, fmu_path
 
 MODELS = [PLANT, CONTROLLER, CLOSED_LOOP]
 

@@ -15,10 +15,11 @@ import numpy as np
 import pytest
 from SALib.sample import sobol as sobol_design
 
+from hexa_uq.analysis.convergence import band_widths, prefix_bases, sample_counts
+from hexa_uq.analysis.sobol_indices import problem
 from hexa_uq.cli import main
-from hexa_uq.cluster import chunks
-from hexa_uq.convergence import band_widths, prefix_bases, sample_counts
-from hexa_uq.ensemble import (
+from hexa_uq.flight import ALTITUDE_LOST, DIVERGED, FAILED, OK, Ambient, RunSettings, Sample, Timing
+from hexa_uq.modes.ensemble import (
     ChunkOutcome,
     EnsembleFailure,
     OutputLayout,
@@ -27,11 +28,10 @@ from hexa_uq.ensemble import (
     flights_of,
     record,
 )
-from hexa_uq.flight import ALTITUDE_LOST, DIVERGED, FAILED, OK, Ambient, RunSettings, Sample, Timing
-from hexa_uq.sampling import Box
-from hexa_uq.sensitivity import problem
+from hexa_uq.samplers.box import Box
 from hexa_uq.signals import STUDY
-from hexa_uq.study import check_memory, chunk_size
+from hexa_uq.study.cluster import chunks
+from hexa_uq.study.pipeline import check_memory, chunk_size
 
 
 def samples(n: int) -> list[Sample]:

@@ -112,7 +112,7 @@ def test_the_declared_range_is_what_every_fmu_accepts() -> None:
     intersection (a value inside one and outside the other is refused by that one)."""
     from types import SimpleNamespace
 
-    from hexa_uq.ranges import declared_ranges
+    from hexa_uq.study.ranges import declared_ranges
 
     def description(model: str, low: float, high: float) -> Any:
         variable = SimpleNamespace(name="T_amb", min=str(low), max=str(high))

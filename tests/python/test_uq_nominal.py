@@ -11,9 +11,9 @@ from typing import Any
 import pytest
 
 from hexa_uq.flight import RunSettings
-from hexa_uq.fmu import default_fmu_dir
-from hexa_uq.nominal import run_nominal
+from hexa_uq.fmu.archive import default_fmu_dir
 from hexa_uq.signals import NOMINAL
+from hexa_uq.study.nominal import run_nominal
 
 
 @pytest.fixture(scope="module")

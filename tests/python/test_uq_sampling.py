@@ -9,7 +9,9 @@ import numpy as np
 import pytest
 
 from hexa_uq.flight import Sample
-from hexa_uq.sampling import P_RANGE_PA, SAMPLERS, T_RANGE_K, Box, draw, read_samples, unit_points
+from hexa_uq.samplers.box import P_RANGE_PA, T_RANGE_K, Box
+from hexa_uq.samplers.registry import SAMPLERS, draw, unit_points
+from hexa_uq.study.design import read_samples
 
 
 def as_array(samples: list[Sample]) -> np.ndarray:

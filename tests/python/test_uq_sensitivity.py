@@ -11,12 +11,12 @@ from typing import Any
 
 import numpy as np
 
-from hexa_uq.convergence import run_convergence
 from hexa_uq.flight import RunSettings
-from hexa_uq.fmu import default_fmu_dir
-from hexa_uq.sampling import P_RANGE_PA, T_RANGE_K, Box
-from hexa_uq.sensitivity import run_sensitivity
+from hexa_uq.fmu.archive import default_fmu_dir
+from hexa_uq.samplers.box import P_RANGE_PA, T_RANGE_K, Box
 from hexa_uq.signals import STUDY
+from hexa_uq.study.convergence import run_convergence
+from hexa_uq.study.sensitivity import run_sensitivity
 
 
 def formula_indices() -> dict[str, float]:

@@ -7,11 +7,11 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import NDArray
 
-from hexa_uq.buoyancy import Buoyancy, HoldOffsetModel
+from hexa_uq.analysis.buoyancy import Buoyancy, HoldOffsetModel
+from hexa_uq.analysis.metrics import sample_metrics
+from hexa_uq.analysis.statistics import bands, convergence_metric
 from hexa_uq.flight import Ambient
-from hexa_uq.metrics import sample_metrics
 from hexa_uq.signals import STUDY
-from hexa_uq.statistics import bands, convergence_metric
 
 
 def test_bands_of_a_known_ensemble() -> None:

@@ -22,15 +22,18 @@ import xarray as xr
 from fmpy import read_model_description
 
 from hexa_uq.cli import main
-from hexa_uq.cluster import PLUGIN_PREFIX
 from hexa_uq.flight import RunSettings
-from hexa_uq.fmu import CLOSED_LOOP, ENSEMBLE, archive, default_fmu_dir, fmu_path, status_of
-from hexa_uq.fmu3 import Fmu3
-from hexa_uq.report import write_report
-from hexa_uq.sampling import Box, draw
+from hexa_uq.fmu.archive import CLOSED_LOOP, ENSEMBLE, archive, default_fmu_dir, fmu_path
+from hexa_uq.fmu.fmi3 import Fmu3
+from hexa_uq.fmu.status import status_of
+from hexa_uq.output.report import write_report
+from hexa_uq.samplers.box import Box
+from hexa_uq.samplers.registry import draw
 from hexa_uq.signals import STATISTICS, STUDY
-from hexa_uq.store import PlanMismatch, decode
-from hexa_uq.study import Design, StudyPlan, StudyRun, run_study
+from hexa_uq.study.cluster import PLUGIN_PREFIX
+from hexa_uq.study.design import Design
+from hexa_uq.study.pipeline import StudyPlan, StudyRun, run_study
+from hexa_uq.study.store import PlanMismatch, decode
 
 BIN = Path(sys.executable).parent
 N = 8
@@ -119,10 +122,10 @@ def test_an_ambient_out_of_the_ensembles_range_fails_alone(tmp_path: Path) -> No
     """The runner itself (a study refuses such rows before flying, see
     test_uq_first_use.py): an out-of-range vehicle is rejected alone, the
     others fly and hold the altitude the static formula gives."""
-    from hexa_uq.ensemble import EnsembleRunner
+    from hexa_uq.analysis.metrics import sample_metrics
     from hexa_uq.flight import Ambient, Sample
-    from hexa_uq.fmu import FmuArchive
-    from hexa_uq.metrics import sample_metrics
+    from hexa_uq.fmu.archive import FmuArchive
+    from hexa_uq.modes.ensemble import EnsembleRunner
 
     rows = [(293.15, 101325.0), (-5.0, 90000.0), (303.15, 85000.5), (293.15, float("nan"))]
     samples = [Sample(i, Ambient(t, p)) for i, (t, p) in enumerate(rows)]
@@ -158,9 +161,9 @@ def test_the_ensembles_own_messages_reach_the_study() -> None:
 SURVIVES_ITS_THREAD = """
 import sys
 from concurrent.futures import ThreadPoolExecutor
-from hexa_uq.ensemble import EnsembleRunner
 from hexa_uq.flight import Ambient, RunSettings, Sample, Timing
-from hexa_uq.fmu import CLOSED_LOOP, ENSEMBLE, FmuArchive, fmu_path
+from hexa_uq.fmu.archive import CLOSED_LOOP, ENSEMBLE, FmuArchive, fmu_path
+from hexa_uq.modes.ensemble import EnsembleRunner
 from hexa_uq.signals import STUDY
 
 fmus = {m: FmuArchive(fmu_path(m)) for m in (ENSEMBLE, CLOSED_LOOP)}

@@ -12,19 +12,25 @@ from pathlib import Path
 from typing import Any
 
 from . import signals
-from .cosim import RECOMMENDED_STEP_S, STABLE_STEP_LIMIT_S
 from .flight import CONTROLLER_MEASURED, CONTROLLER_NOMINAL, RunSettings
-from .fmu import default_fmu_dir
-from .modes import MODES
-from .ranges import check_box
-from .sampling import P_RANGE_PA, SAMPLERS, T_RANGE_K, Box, draw, read_samples
-from .store import PlanMismatch
+from .fmu.archive import default_fmu_dir
+from .modes.cosim import RECOMMENDED_STEP_S, STABLE_STEP_LIMIT_S
+from .modes.registry import MODES
+from .samplers.box import P_RANGE_PA, T_RANGE_K, Box
+from .samplers.registry import SAMPLERS, draw
+from .study.design import Design, read_samples
+from .study.ranges import check_box
+from .study.store import PlanMismatch
 
 # The study's modules (Dask, xarray) are imported by the commands that need
 # them: the Dask worker processes a study spawns import this module first.
 
+# Each option shared by several subcommands is declared once, in one of the
+# groups below; a subcommand declares only the options that are its own.
+
 
 def add_flight_options(parser: argparse.ArgumentParser) -> None:
+    """How each sample is flown, and where: --out, --mode, --step, --controller-ambient, --fmu-dir."""
     parser.add_argument("--out", type=Path, required=True, help="output directory (created; resumed if it exists)")
     parser.add_argument(
         "--mode",
@@ -55,6 +61,7 @@ def cores() -> int:
 
 
 def add_cluster_options(parser: argparse.ArgumentParser, resumable: bool = True) -> None:
+    """Where the samples fly: --workers, --scheduler, --restart (a resumable study), --chunk."""
     parser.add_argument(
         "--workers",
         type=int,
@@ -73,6 +80,17 @@ def add_cluster_options(parser: argparse.ArgumentParser, resumable: bool = True)
     )
 
 
+def add_seed_option(parser: argparse.ArgumentParser, help: str | None = None) -> None:
+    """--seed: what makes a drawn design reproducible."""
+    parser.add_argument("--seed", type=int, default=1, help=help)
+
+
+def add_box_options(parser: argparse.ArgumentParser) -> None:
+    """--T-range (K) and --p-range (Pa): the box a design is drawn in, the paper's by default."""
+    for option, default, unit in (("--T-range", T_RANGE_K, "K"), ("--p-range", P_RANGE_PA, "Pa")):
+        parser.add_argument(option, nargs=2, type=float, default=default, metavar=("LOW", "HIGH"), help=unit)
+
+
 def parser() -> argparse.ArgumentParser:
     top = argparse.ArgumentParser(prog="hexa-uq", description=__doc__)
     commands = top.add_subparsers(dest="command", required=True)
@@ -84,10 +102,11 @@ def parser() -> argparse.ArgumentParser:
     add_flight_options(mc)
     add_cluster_options(mc)
     mc.add_argument("--n", type=int, default=100, help="number of samples (default 100)")
-    mc.add_argument("--seed", type=int, default=1, help="random seed (default 1)")
-    mc.add_argument("--sampler", choices=SAMPLERS, default="mc", help="plain Monte Carlo, Latin hypercube, Sobol'")
-    mc.add_argument("--T-range", nargs=2, type=float, default=T_RANGE_K, metavar=("LOW", "HIGH"), help="K")
-    mc.add_argument("--p-range", nargs=2, type=float, default=P_RANGE_PA, metavar=("LOW", "HIGH"), help="Pa")
+    add_seed_option(mc, help="random seed (default 1)")
+    mc.add_argument(
+        "--sampler", choices=list(SAMPLERS), default="mc", help="plain Monte Carlo, Latin hypercube, Sobol'"
+    )
+    add_box_options(mc)
     mc.add_argument(
         "--samples", type=Path, default=None, help="fly exactly the rows of this CSV (columns T_amb in K, p_amb in Pa)"
     )
@@ -99,9 +118,8 @@ def parser() -> argparse.ArgumentParser:
     add_flight_options(sensitivity)
     add_cluster_options(sensitivity)
     sensitivity.add_argument("--base", type=int, default=64, help="base samples N (runs: N (2 + 2)), default 64")
-    sensitivity.add_argument("--seed", type=int, default=1)
-    sensitivity.add_argument("--T-range", nargs=2, type=float, default=T_RANGE_K, metavar=("LOW", "HIGH"), help="K")
-    sensitivity.add_argument("--p-range", nargs=2, type=float, default=P_RANGE_PA, metavar=("LOW", "HIGH"), help="Pa")
+    add_seed_option(sensitivity)
+    add_box_options(sensitivity)
 
     convergence = commands.add_parser(
         "convergence",
@@ -113,9 +131,8 @@ def parser() -> argparse.ArgumentParser:
     convergence.set_defaults(mode="ensemble")
     convergence.add_argument("--n", type=int, default=10_000, help="Monte Carlo samples (default 10000)")
     convergence.add_argument("--base", type=int, default=2048, help="Saltelli base N, a power of 2 (default 2048)")
-    convergence.add_argument("--seed", type=int, default=1)
-    convergence.add_argument("--T-range", nargs=2, type=float, default=T_RANGE_K, metavar=("LOW", "HIGH"), help="K")
-    convergence.add_argument("--p-range", nargs=2, type=float, default=P_RANGE_PA, metavar=("LOW", "HIGH"), help="Pa")
+    add_seed_option(convergence)
+    add_box_options(convergence)
 
     report = commands.add_parser("report", help="figures and report.md of a finished study")
     report.add_argument("directory", type=Path)
@@ -124,6 +141,12 @@ def parser() -> argparse.ArgumentParser:
     report.add_argument("--sensitivity", type=Path, default=None, help="a `hexa-uq sensitivity` directory")
     report.add_argument("--convergence", type=Path, default=None, help="a `hexa-uq convergence` directory")
     return top
+
+
+def fmu_dir(args: argparse.Namespace) -> Path:
+    """--fmu-dir, or where `make fmus` writes."""
+    directory: Path = args.fmu_dir or default_fmu_dir()
+    return directory
 
 
 def settings_from(args: argparse.Namespace, signal_names: tuple[str, ...]) -> RunSettings:
@@ -135,7 +158,7 @@ def client_factory(args: argparse.Namespace) -> Callable[[], AbstractContextMana
     """Dask, unless the ensemble mode runs on this machine alone: its FMU
     spreads the vehicles over the cores itself, so it flies in this process
     (no cluster to start) unless --workers or --scheduler asks for Dask."""
-    from .cluster import connect
+    from .study.cluster import connect
 
     if args.workers is not None and args.workers < 1:
         raise ValueError("--workers must be at least 1")
@@ -148,12 +171,12 @@ def checked_box(args: argparse.Namespace) -> Box:
     """The --T-range/--p-range box, refused (ValueError) unless it lies within
     the ambient ranges the mode's FMU declares: nothing is flown otherwise."""
     box = Box(tuple(args.T_range), tuple(args.p_range))
-    check_box(box, args.mode, args.fmu_dir or default_fmu_dir())
+    check_box(box, args.mode, fmu_dir(args))
     return box
 
 
 def run_mc(args: argparse.Namespace) -> None:
-    from .study import Design, StudyPlan, run_study
+    from .study.pipeline import StudyPlan, run_study
 
     if args.samples is not None:
         design = Design(tuple(read_samples(args.samples)), {"file": str(args.samples)})
@@ -162,7 +185,7 @@ def run_mc(args: argparse.Namespace) -> None:
         source = {"sampler": args.sampler, "n": args.n, "seed": args.seed, "T_range_K": args.T_range}
         source["p_range_Pa"] = args.p_range
         design = Design(tuple(draw(args.sampler, args.n, args.seed, box)), source)
-    plan = StudyPlan(settings_from(args, signals.STUDY), design, args.fmu_dir or default_fmu_dir(), args.chunk)
+    plan = StudyPlan(settings_from(args, signals.STUDY), design, fmu_dir(args), args.chunk)
     run = run_study(plan, args.out, client_factory(args), restart=args.restart)
     summary = run.results.summary
     print(
@@ -175,19 +198,19 @@ def run_mc(args: argparse.Namespace) -> None:
         f"attitude {spread['attitude_deg']:.3f} deg"
     )
     if not args.no_report:
-        from .report import write_report
+        from .output.report import write_report
 
         print(f"report: {write_report(args.out)}")
 
 
 def run_convergence_command(args: argparse.Namespace) -> None:
-    from .convergence import run_convergence
+    from .study.convergence import run_convergence
 
     summary = run_convergence(
         args.out,
         settings_from(args, signals.STUDY),
         client_factory(args),
-        fmu_dir=args.fmu_dir or default_fmu_dir(),
+        fmu_dir=fmu_dir(args),
         box=checked_box(args),
         n=args.n,
         base=args.base,
@@ -208,11 +231,11 @@ def main(argv: Sequence[str] | None = None) -> int:
         if args.command == "mc":
             run_mc(args)
         elif args.command == "nominal":
-            from .nominal import run_nominal
+            from .study.nominal import run_nominal
 
-            run_nominal(args.out, settings_from(args, signals.NOMINAL), args.fmu_dir or default_fmu_dir())
+            run_nominal(args.out, settings_from(args, signals.NOMINAL), fmu_dir(args))
         elif args.command == "sensitivity":
-            from .sensitivity import run_sensitivity
+            from .study.sensitivity import run_sensitivity
 
             run_sensitivity(
                 args.out,
@@ -221,14 +244,14 @@ def main(argv: Sequence[str] | None = None) -> int:
                 box=checked_box(args),
                 base=args.base,
                 seed=args.seed,
-                fmu_dir=args.fmu_dir or default_fmu_dir(),
+                fmu_dir=fmu_dir(args),
                 restart=args.restart,
                 chunk=args.chunk,
             )
         elif args.command == "convergence":
             run_convergence_command(args)
         elif args.command == "report":
-            from .report import write_report
+            from .output.report import write_report
 
             print(
                 write_report(
