@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import argparse
-import os
 import sys
 from collections.abc import Callable, Sequence
 from contextlib import AbstractContextManager, nullcontext
@@ -21,6 +20,7 @@ from .samplers.registry import SAMPLERS, draw
 from .study.design import Design, read_samples
 from .study.ranges import check_box
 from .study.store import PlanMismatch
+from .study.workers import default_workers
 
 # The study's modules (Dask, xarray) are imported by the commands that need
 # them: the Dask worker processes a study spawns import this module first.
@@ -56,17 +56,13 @@ def add_flight_options(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--fmu-dir", type=Path, default=None, help=f"where the FMUs are (default {default_fmu_dir()})")
 
 
-def cores() -> int:
-    return len(os.sched_getaffinity(0))
-
-
 def add_cluster_options(parser: argparse.ArgumentParser, resumable: bool = True) -> None:
     """Where the samples fly: --workers, --scheduler, --restart (a resumable study), --chunk."""
     parser.add_argument(
         "--workers",
         type=int,
         default=None,
-        help=f"LocalCluster worker processes (default all cores: {cores()})",
+        help=f"LocalCluster worker processes (default all cores: {default_workers()})",
     )
     parser.add_argument("--scheduler", default=None, help="address of an existing Dask scheduler, e.g. tcp://host:8786")
     if resumable:

@@ -8,7 +8,7 @@ from numpy.typing import NDArray
 
 def unit_points(n: int, rng: np.random.Generator) -> NDArray[np.float64]:
     """`n` points in [0, 1)^2, one per stratum [k/n, (k+1)/n) of each coordinate."""
-    # Imported here: scipy.stats takes about a second to import, and every
+    # Imported here: scipy.stats is slow to import, and every
     # Dask worker process imports the samplers' importers.
     from scipy.stats import qmc
 

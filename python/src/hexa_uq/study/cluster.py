@@ -8,7 +8,6 @@ from __future__ import annotations
 
 import hashlib
 import logging
-import os
 import queue
 import shutil
 import tempfile
@@ -28,14 +27,10 @@ from ..fmu.archive import FmuArchive
 from ..modes.mode import SampleRunner
 from ..modes.registry import MODES, fly_chunk
 from .store import encode
+from .workers import default_workers
 
 PLUGIN_PREFIX = "hexa-uq-fmus-"
 T = TypeVar("T")
-
-
-def default_workers() -> int:
-    """All cores this process may run on."""
-    return len(os.sched_getaffinity(0))
 
 
 class FmuPlugin(WorkerPlugin):

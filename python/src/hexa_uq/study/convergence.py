@@ -1,5 +1,6 @@
 """`hexa-uq convergence`: how the study's answers settle as samples are
-added, affordable once the ensemble FMU flies thousands of missions a minute.
+added, affordable because the ensemble FMU flies a chunk of missions in one
+instance.
 
 * The 95 % band width (97.5th minus 2.5th percentile, `numpy.percentile`) of
   the final altitude error and of the peak horizontal error over the first
