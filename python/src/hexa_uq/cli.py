@@ -14,6 +14,7 @@ from . import signals
 from .flight import CONTROLLER_MEASURED, CONTROLLER_NOMINAL, RunSettings
 from .fmu.archive import default_fmu_dir
 from .modes.cosim import RECOMMENDED_STEP_S, STABLE_STEP_LIMIT_S
+from .modes.ensemble import CHUNK_MEMORY_BYTES
 from .modes.registry import MODES
 from .samplers.box import P_RANGE_PA, T_RANGE_K, Box
 from .samplers.registry import SAMPLERS, draw
@@ -72,7 +73,7 @@ def add_cluster_options(parser: argparse.ArgumentParser, resumable: bool = True)
         type=int,
         default=None,
         help="--mode ensemble: samples per FMU instance and Dask task (default: spread over the workers, "
-        "at most what fits in 512 MiB of records)",
+        f"at most what fits in {CHUNK_MEMORY_BYTES // 2**20} MiB of records)",
     )
 
 
