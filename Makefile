@@ -178,12 +178,14 @@ lint: rust-lint python-lint
 
 rust-lint:
 	$(CARGO) fmt --all -- --check
+	python3 tools/rust_import_cycles.py src model/src packaging/src
 	$(CARGO) clippy --locked --release --all-targets -- -D warnings
 	RUSTDOCFLAGS="-D warnings" $(CARGO) doc --locked --release --no-deps
 
 # The package is checked with mypy --strict; the tests too, except that
 # FMPy's and distributed's untyped results and calls are allowed there.
 python-lint: venv
+	$(PYTHON) tools/python_import_cycles.py
 	$(RUFF) check --config python/pyproject.toml python tests/python tools
 	$(RUFF) format --check --config python/pyproject.toml python tests/python tools
 	cd python && ../$(MYPY)

@@ -51,6 +51,14 @@ def test_regression_every_help_works() -> None:
         assert sub.format_help(), name  # in-process too
 
 
+@pytest.mark.parametrize(("command", "mode"), [("mc", "closed-loop"), ("convergence", "ensemble")])
+def test_regression_the_mode_help_names_the_default_the_command_uses(command: str, mode: str) -> None:
+    sub = subcommands()[command]
+    assert sub.parse_args(["--out", "x"]).mode == mode
+    help_text = " ".join(sub.format_help().split())
+    assert f"(default {mode})" in help_text
+
+
 @pytest.mark.parametrize("command", ["mc", "sensitivity", "convergence"])
 def test_regression_a_range_outside_the_declared_one_is_refused_before_flying(
     command: str, tmp_path: Path, capsys: pytest.CaptureFixture[str]

@@ -37,7 +37,7 @@ def add_flight_options(parser: argparse.ArgumentParser) -> None:
         "--mode",
         choices=list(MODES),
         default="closed-loop",
-        help="; ".join(f"{m.name}: {m.summary}" for m in MODES.values()) + " (default closed-loop)",
+        help="; ".join(f"{m.name}: {m.summary}" for m in MODES.values()) + " (default %(default)s)",
     )
     parser.add_argument(
         "--step",
