@@ -1,7 +1,7 @@
 //! What packaging writes for each model (product or bench): its model descriptions (FMI 2.0
 //! and 3.0) and the rows of its variables table for `documentation/index.html`.
 
-use super::core::{CoSimulation, Kind};
+use super::core::{ExportedModel, Kind};
 use super::fmi2::Fmi2Description;
 use super::fmi3::Fmi3Description;
 use super::models::registry::{Visitor, for_each_bench_model, for_each_fmi3_only_model, for_each_model};
@@ -31,7 +31,7 @@ struct Documents {
 }
 
 impl Visitor for Documents {
-    fn visit<M: CoSimulation>(&mut self) {
+    fn visit<M: ExportedModel>(&mut self) {
         let Ok(documents) = &mut self.found else { return };
         let table = match M::build_table() {
             Ok(t) => t,

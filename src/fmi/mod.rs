@@ -1,16 +1,20 @@
-//! The FMI layer. A master's call flows one way:
+//! The FMI layer, FMI 2.0 and FMI 3.0 over one core. A master's call flows
+//! one way:
 //!
 //! ```text
-//! fmi2::entry   C entry points: pointers checked, panics caught, the state table asked
-//!   -> core::Session   the instance: clock, checks, get/set through the table, FMU state
-//!     -> core::VariableTable   value reference -> accessor into the model struct
-//!       -> models::*   PlantFmu / ControllerFmu / ClosedLoopFmu
-//!         -> the FMI-free physics, control and simulation
+//! fmi2::* / fmi3::*   the exported C functions: one call each into the export layer
+//!   -> export         pointers checked, panics caught, the state table asked, once for both versions
+//!     -> core::Instance / core::Session   the instance: clock, checks, get/set through the table, FMU state
+//!       -> core::VariableTable   value reference -> accessor into the model struct
+//!         -> models::*   PlantFmu / ControllerFmu / ClosedLoopFmu / EnsembleFmu / PassThroughFmu
+//!           -> the FMI-free model crate (physics, control, simulation)
 //! ```
 //!
-//! [`core`] knows no C type and no FMI version; [`fmi2`] is the FMI 2.0
-//! binding over it; [`models`] holds the three models, each one table, and
-//! never sees the FMI version.
+//! [`core`] knows no C type and no FMI version; [`export`] knows C but no
+//! particular version (a version is a [`export::Version`]); [`fmi2`] and
+//! [`fmi3`] hold their C types, state tables, model-description writers and
+//! the thin exported functions; [`models`] holds the models, each one table,
+//! and never sees the FMI version.
 #![deny(
     clippy::unwrap_used,
     clippy::expect_used,
@@ -19,10 +23,10 @@
     clippy::unimplemented
 )]
 
-#[allow(unsafe_code)] // C arrays, strings and FMU-state handles
-mod c_abi;
 pub mod core;
 pub mod documents;
+#[allow(unsafe_code)] // C arrays, strings, instance and FMU-state handles
+pub mod export;
 pub mod fmi2;
 pub mod fmi3;
 pub mod models;

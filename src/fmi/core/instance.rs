@@ -13,6 +13,20 @@ use std::any::Any;
 /// A saved FMU state of some model, as handed to a master.
 pub type StateHandle = Box<dyn Any + Send>;
 
+/// A model an FMI binding instantiates: co-simulation always, model
+/// exchange where the model has continuous states. (The model traits of
+/// [`super::Model`] know no session; this is where a model's session meets
+/// its interfaces.)
+pub trait ExportedModel: CoSimulation {
+    /// The model-exchange face of a session of this model: `None` for a
+    /// co-simulation-only model; a model that implements
+    /// [`super::ModelExchange`] returns `Some(session)`.
+    fn exchange_view(session: &mut Session<Self>) -> Option<&mut dyn ExchangeInstance> {
+        let _ = session;
+        None
+    }
+}
+
 /// What a binding needs of an instance, whatever its model.
 #[allow(missing_docs)] // each method is the Session method of the same name
 pub trait Instance: Send {
@@ -64,7 +78,7 @@ pub trait Instance: Send {
     }
 }
 
-impl<M: CoSimulation> Instance for Session<M> {
+impl<M: ExportedModel> Instance for Session<M> {
     fn identifier(&self) -> &'static str {
         M::IDENTIFIER
     }

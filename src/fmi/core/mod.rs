@@ -1,9 +1,11 @@
 //! The version-neutral FMI core: statuses, the model traits, the variable
 //! table, the instance session with its checks, logging, portable FMU states
-//! and content hashes. No C types and no FMI version live here; the bindings
-//! ([`super::fmi2`]) map their entry points onto it.
+//! and content hashes. No C types and no FMI version live here; the FMI 2.0
+//! and FMI 3.0 bindings ([`super::fmi2`], [`super::fmi3`]), through the
+//! shared C boundary ([`super::export`]), map their entry points onto it.
 
 mod arrays;
+pub mod description_xml;
 mod exchange;
 mod fmu_state;
 pub mod hash;
@@ -24,7 +26,7 @@ pub mod units;
 pub const GENERATION_DATE: &str = "2026-12-12T00:00:00Z";
 
 pub use exchange::{EventUpdate, ExchangeInstance, StepEvents};
-pub use instance::{Instance, StateHandle};
+pub use instance::{ExportedModel, Instance, StateHandle};
 pub use logging::{Category, LogSink, Logger};
 pub use model::{CoSimulation, DefaultExperiment, Model, ModelExchange, StepError};
 pub use session::{ModelState, Session, Snapshot};

@@ -4,8 +4,6 @@
 //! states, [`ModelExchange`] (states and their derivatives for the master's
 //! own integrator). A model never sees the FMI version.
 
-use super::exchange::ExchangeInstance;
-use super::session::Session;
 use super::status::Outcome;
 use super::table::VariableTable;
 use serde::{Serialize, de::DeserializeOwned};
@@ -77,13 +75,6 @@ pub trait Model: Clone + Send + Serialize + DeserializeOwned + 'static {
     }
     /// Equations and notes for `documentation/index.html` (HTML fragment).
     fn documentation_html() -> &'static str;
-    /// The model-exchange face of a session of this model: `None` for a
-    /// co-simulation-only model; a model that implements [`ModelExchange`]
-    /// returns `Some(session)`.
-    fn exchange_view(session: &mut Session<Self>) -> Option<&mut dyn ExchangeInstance> {
-        let _ = session;
-        None
-    }
 }
 
 /// A model that a master steps (co-simulation).

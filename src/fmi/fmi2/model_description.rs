@@ -1,9 +1,10 @@
 //! The FMI 2.0 `modelDescription.xml` of a model, written from its variable
 //! table with serde + quick-xml, and its GUID: the hash of the rendered file.
 
-use crate::fmi::core::GENERATION_DATE;
+use crate::fmi::core::description_xml::{
+    DefaultExperimentXml, LogCategories, ModelAttributes, VariableAttributes, render_document,
+};
 use crate::fmi::core::hash::{GUID_PLACEHOLDER, stamp_guid};
-use crate::fmi::core::logging::CATEGORIES;
 use crate::fmi::core::unit_xml::{UnitDefinitions, unit_definitions};
 use crate::fmi::core::{Causality, Kind, Model, VariableTable};
 use serde::Serialize;
@@ -33,20 +34,8 @@ struct Root {
     model_name: &'static str,
     #[serde(rename = "@guid")]
     guid: String,
-    #[serde(rename = "@description")]
-    description: &'static str,
-    #[serde(rename = "@author")]
-    author: &'static str,
-    #[serde(rename = "@version")]
-    version: &'static str,
-    #[serde(rename = "@license")]
-    license: &'static str,
-    #[serde(rename = "@generationTool")]
-    generation_tool: String,
-    #[serde(rename = "@generationDateAndTime")]
-    generation_date_and_time: &'static str,
-    #[serde(rename = "@variableNamingConvention")]
-    variable_naming_convention: &'static str,
+    #[serde(flatten)]
+    attributes: ModelAttributes,
     #[serde(rename = "@numberOfEventIndicators")]
     number_of_event_indicators: u32,
     #[serde(rename = "ModelExchange", skip_serializing_if = "Option::is_none")]
@@ -113,30 +102,6 @@ struct CoSimulation {
 }
 
 #[derive(Serialize)]
-struct LogCategories {
-    #[serde(rename = "Category")]
-    categories: Vec<CategoryXml>,
-}
-
-#[derive(Serialize)]
-struct CategoryXml {
-    #[serde(rename = "@name")]
-    name: &'static str,
-    #[serde(rename = "@description")]
-    description: &'static str,
-}
-
-#[derive(Serialize)]
-struct DefaultExperimentXml {
-    #[serde(rename = "@startTime")]
-    start_time: f64,
-    #[serde(rename = "@stopTime")]
-    stop_time: f64,
-    #[serde(rename = "@stepSize")]
-    step_size: f64,
-}
-
-#[derive(Serialize)]
 struct ModelVariables {
     #[serde(rename = "ScalarVariable")]
     variables: Vec<ScalarVariable>,
@@ -144,18 +109,8 @@ struct ModelVariables {
 
 #[derive(Serialize)]
 struct ScalarVariable {
-    #[serde(rename = "@name")]
-    name: String,
-    #[serde(rename = "@valueReference")]
-    value_reference: u32,
-    #[serde(rename = "@description")]
-    description: String,
-    #[serde(rename = "@causality")]
-    causality: &'static str,
-    #[serde(rename = "@variability")]
-    variability: &'static str,
-    #[serde(rename = "@initial", skip_serializing_if = "Option::is_none")]
-    initial: Option<&'static str>,
+    #[serde(flatten)]
+    attributes: VariableAttributes,
     #[serde(rename = "$value")]
     kind: KindXml,
 }
@@ -252,16 +207,7 @@ fn scalar_variables<M>(table: &VariableTable<M>) -> Result<Vec<ScalarVariable>, 
                 Kind::UInt64 { .. } => return Err(format!("{} is a UInt64, which FMI 2.0 does not have", v.name)),
             };
             Ok(ScalarVariable {
-                name: v.element_name(s.element),
-                value_reference: vr as u32,
-                description: if v.is_array() {
-                    format!("{}, component {}", v.description, s.element + 1)
-                } else {
-                    v.description.clone()
-                },
-                causality: v.causality.as_str(),
-                variability: v.variability.as_str(),
-                initial: v.initial.map(|i| i.as_str()),
+                attributes: VariableAttributes::of(v, s.element, v.element_name(s.element), vr as u32),
                 kind,
             })
         })
@@ -307,18 +253,11 @@ fn render<M: Model>(table: &VariableTable<M>) -> Result<String, String> {
         can_serialize_fmu_state: true,
         provides_directional_derivative: false,
     });
-    let experiment = M::default_experiment();
     let root = Root {
         fmi_version: "2.0",
         model_name: M::IDENTIFIER,
         guid: GUID_PLACEHOLDER.to_owned(),
-        description: M::DESCRIPTION,
-        author: "hexa-airship developers",
-        version: env!("CARGO_PKG_VERSION"),
-        license: "MIT OR Apache-2.0",
-        generation_tool: format!("hexa_airship {}", env!("CARGO_PKG_VERSION")),
-        generation_date_and_time: GENERATION_DATE,
-        variable_naming_convention: "structured",
+        attributes: ModelAttributes::of::<M>(),
         number_of_event_indicators: 0,
         model_exchange,
         co_simulation: CoSimulation {
@@ -335,20 +274,8 @@ fn render<M: Model>(table: &VariableTable<M>) -> Result<String, String> {
             provides_directional_derivative: false,
         },
         unit_definitions: unit_definitions(table, &[])?,
-        log_categories: LogCategories {
-            categories: CATEGORIES
-                .iter()
-                .map(|c| CategoryXml {
-                    name: c.name,
-                    description: c.description,
-                })
-                .collect(),
-        },
-        default_experiment: DefaultExperimentXml {
-            start_time: experiment.start_time_s,
-            stop_time: experiment.stop_time_s,
-            step_size: experiment.step_size_s,
-        },
+        log_categories: LogCategories::all(),
+        default_experiment: DefaultExperimentXml::of::<M>(),
         model_variables: ModelVariables {
             variables: scalar_variables(table)?,
         },
@@ -360,12 +287,7 @@ fn render<M: Model>(table: &VariableTable<M>) -> Result<String, String> {
             },
         },
     };
-    let mut body = String::new();
-    let mut serializer = quick_xml::se::Serializer::new(&mut body);
-    serializer.indent(' ', 2);
-    root.serialize(serializer)
-        .map_err(|e| format!("cannot write the model description of {}: {e}", M::IDENTIFIER))?;
-    Ok(format!("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n{body}\n"))
+    render_document::<M>("2.0", &root)
 }
 
 #[cfg(test)]

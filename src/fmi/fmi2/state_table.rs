@@ -16,23 +16,16 @@
 //! never allowed.
 
 use crate::fmi::core::ModelState;
+pub use crate::fmi::export::Interface;
+use crate::fmi::export::TableCall;
+use crate::fmi::export::state_bits::{
+    CONTINUOUS_TIME, ERROR, EVALUATIONS, EVENT, INITIALIZATION, INSTANTIATED, STEP as STEP_COMPLETE, STEP_FAILED,
+    TERMINATED, bit,
+};
 
 /// A state mask: one bit per [`ModelState`].
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 struct Mask(u16);
-
-const fn bit(state: ModelState) -> u16 {
-    1 << state as u16
-}
-
-const INSTANTIATED: u16 = bit(ModelState::Instantiated);
-const INITIALIZATION: u16 = bit(ModelState::InitializationMode);
-const STEP_COMPLETE: u16 = bit(ModelState::StepMode);
-const STEP_FAILED: u16 = bit(ModelState::StepFailed);
-const EVENT: u16 = bit(ModelState::EventMode);
-const CONTINUOUS_TIME: u16 = bit(ModelState::ContinuousTimeMode);
-const TERMINATED: u16 = bit(ModelState::Terminated);
-const ERROR: u16 = bit(ModelState::Error);
 
 /// Every state an instance can be in (freeing, resetting, FMU states).
 const ANY: u16 =
@@ -45,8 +38,6 @@ const WRITABLE: u16 = INSTANTIATED | INITIALIZATION | STEP_COMPLETE | EVENT | CO
 const WRITABLE_DISCRETE: u16 = INSTANTIATED | INITIALIZATION | STEP_COMPLETE | EVENT;
 /// Where the co-simulation status functions answer.
 const STATUS: u16 = STEP_COMPLETE | STEP_FAILED | TERMINATED;
-/// Where model-exchange evaluations may be read.
-const EVALUATIONS: u16 = INITIALIZATION | EVENT | CONTINUOUS_TIME | TERMINATED | ERROR;
 
 /// The FMI 2.0 functions that take an instance.
 #[allow(missing_docs)]
@@ -93,17 +84,6 @@ pub enum Call {
     GetContinuousStates,
     GetDerivatives,
     GetNominalsOfContinuousStates,
-}
-
-/// The interface a function belongs to.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Interface {
-    /// Common to co-simulation and model exchange.
-    Both,
-    /// Co-simulation only.
-    CoSimulation,
-    /// Model exchange only.
-    ModelExchange,
 }
 
 impl Call {
@@ -295,6 +275,19 @@ impl Call {
     /// True if the FMI 2.0 state table of the call's interface allows it in `state`.
     pub fn allowed_in(self, state: ModelState) -> bool {
         self.mask().0 & bit(state) != 0
+    }
+}
+
+/// The export layer asks the table through [`TableCall`].
+impl TableCall for Call {
+    fn name(self) -> &'static str {
+        Call::name(self)
+    }
+    fn allowed_in(self, state: ModelState) -> bool {
+        Call::allowed_in(self, state)
+    }
+    fn interface(self) -> Interface {
+        Call::interface(self)
     }
 }
 

@@ -1,7 +1,7 @@
 //! The C types of the FMI 2.0 API, written by hand from `fmi2TypesPlatform.h`
 //! and `fmi2FunctionTypes.h` (so that building needs no bindgen).
 
-use crate::fmi::core::Status;
+use crate::fmi::export::c_status::c_status;
 use std::ffi::{c_char, c_int, c_uint, c_void};
 
 /// `fmi2Component`: the opaque instance pointer.
@@ -23,35 +23,13 @@ pub const FMI2_MODEL_EXCHANGE: Fmi2Type = 0;
 /// `fmi2CoSimulation`.
 pub const FMI2_CO_SIMULATION: Fmi2Type = 1;
 
-/// `fmi2Status`.
-#[repr(C)]
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Fmi2Status {
-    /// fmi2OK
-    Ok = 0,
-    /// fmi2Warning
-    Warning = 1,
-    /// fmi2Discard
-    Discard = 2,
-    /// fmi2Error
-    Error = 3,
-    /// fmi2Fatal
-    Fatal = 4,
+c_status!(
+    /// `fmi2Status`.
+    Fmi2Status,
+    "fmi2",
     /// fmi2Pending (never returned: no asynchronous steps)
-    Pending = 5,
-}
-
-impl From<Status> for Fmi2Status {
-    fn from(status: Status) -> Self {
-        match status {
-            Status::Ok => Fmi2Status::Ok,
-            Status::Warning => Fmi2Status::Warning,
-            Status::Discard => Fmi2Status::Discard,
-            Status::Error => Fmi2Status::Error,
-            Status::Fatal => Fmi2Status::Fatal,
-        }
-    }
-}
+    Pending = 5
+);
 
 /// `fmi2StatusKind`: `fmi2DoStepStatus` = 0, `fmi2PendingStatus` = 1,
 /// `fmi2LastSuccessfulTime` = 2, `fmi2Terminated` = 3.

@@ -4,24 +4,11 @@
 //! `fmi3SetDebugLogging` turns logging on.
 
 use super::types::{Fmi3InstanceEnvironment, Fmi3LogMessageCallback, Fmi3Status};
-use crate::fmi::core::logging::CATEGORIES;
 use crate::fmi::core::{Category, LogSink, Status};
-use std::ffi::CString;
+use crate::fmi::export::c_abi::c_text;
+use crate::fmi::export::log_text::{Environment, category_names};
 use std::sync::Arc;
 use std::sync::atomic::{AtomicBool, Ordering};
-
-/// The host's environment pointer, handed back to its callback untouched.
-struct Environment(Fmi3InstanceEnvironment);
-
-// SAFETY: the pointer is never dereferenced here, only passed back to the
-// host's own callback; an instance is called from one thread at a time, and
-// its logger with it.
-unsafe impl Send for Environment {}
-
-/// Text for a C string: NULs dropped (they would end it early).
-fn c_text(text: &str) -> CString {
-    CString::new(text.replace('\0', "")).unwrap_or_default()
-}
 
 /// A sink that calls `callback(environment, status, category, message)`
 /// while `enabled` is set. `#` is doubled: FMI 3.0 reads `#<vr>#` in a
@@ -32,7 +19,7 @@ pub fn sink(
     enabled: Arc<AtomicBool>,
 ) -> LogSink {
     let environment = Environment(environment);
-    let categories: Vec<CString> = CATEGORIES.iter().map(|c| c_text(c.name)).collect();
+    let categories = category_names();
     Box::new(move |status: Status, category: Category, message: &str| {
         if !enabled.load(Ordering::Relaxed) {
             return;

@@ -14,9 +14,10 @@
 //! come from a `<Float64Type>` it names as its `declaredType` (the form the
 //! FMI 3.0 Reference FMUs use, and the one the Rust `fmi` crate 0.8.0 reads).
 
-use crate::fmi::core::GENERATION_DATE;
+use crate::fmi::core::description_xml::{
+    DefaultExperimentXml, LogCategories, ModelAttributes, VariableAttributes, render_document,
+};
 use crate::fmi::core::hash::{GUID_PLACEHOLDER, stamp_guid};
-use crate::fmi::core::logging::CATEGORIES;
 use crate::fmi::core::unit_xml::{UnitDefinitions, unit_definitions};
 use crate::fmi::core::{Causality, Kind, Model, Variable, VariableTable};
 use serde::Serialize;
@@ -54,20 +55,8 @@ struct Root {
     model_name: &'static str,
     #[serde(rename = "@instantiationToken")]
     instantiation_token: String,
-    #[serde(rename = "@description")]
-    description: &'static str,
-    #[serde(rename = "@author")]
-    author: &'static str,
-    #[serde(rename = "@version")]
-    version: &'static str,
-    #[serde(rename = "@license")]
-    license: &'static str,
-    #[serde(rename = "@generationTool")]
-    generation_tool: String,
-    #[serde(rename = "@generationDateAndTime")]
-    generation_date_and_time: &'static str,
-    #[serde(rename = "@variableNamingConvention")]
-    variable_naming_convention: &'static str,
+    #[serde(flatten)]
+    attributes: ModelAttributes,
     #[serde(rename = "ModelExchange", skip_serializing_if = "Option::is_none")]
     model_exchange: Option<ModelExchange>,
     #[serde(rename = "CoSimulation")]
@@ -198,50 +187,9 @@ fn type_definitions<M>(table: &VariableTable<M>) -> TypeDefinitions {
 }
 
 #[derive(Serialize)]
-struct LogCategories {
-    #[serde(rename = "Category")]
-    categories: Vec<CategoryXml>,
-}
-
-#[derive(Serialize)]
-struct CategoryXml {
-    #[serde(rename = "@name")]
-    name: &'static str,
-    #[serde(rename = "@description")]
-    description: &'static str,
-}
-
-#[derive(Serialize)]
-struct DefaultExperimentXml {
-    #[serde(rename = "@startTime")]
-    start_time: f64,
-    #[serde(rename = "@stopTime")]
-    stop_time: f64,
-    #[serde(rename = "@stepSize")]
-    step_size: f64,
-}
-
-#[derive(Serialize)]
 struct ModelVariables {
     #[serde(rename = "$value")]
     variables: Vec<VariableXml>,
-}
-
-/// The attributes every variable has (`fmi3AbstractVariable`).
-#[derive(Serialize)]
-struct Common {
-    #[serde(rename = "@name")]
-    name: String,
-    #[serde(rename = "@valueReference")]
-    value_reference: u32,
-    #[serde(rename = "@description")]
-    description: String,
-    #[serde(rename = "@causality")]
-    causality: &'static str,
-    #[serde(rename = "@variability")]
-    variability: &'static str,
-    #[serde(rename = "@initial", skip_serializing_if = "Option::is_none")]
-    initial: Option<&'static str>,
 }
 
 #[derive(Serialize)]
@@ -283,7 +231,7 @@ fn dimensions<M>(v: &Variable<M>) -> Vec<DimensionXml> {
 enum VariableXml {
     Float64 {
         #[serde(flatten)]
-        common: Common,
+        common: VariableAttributes,
         /// The unit and display unit, by type ([`type_name`]).
         #[serde(rename = "@declaredType")]
         declared_type: String,
@@ -301,7 +249,7 @@ enum VariableXml {
     },
     Boolean {
         #[serde(flatten)]
-        common: Common,
+        common: VariableAttributes,
         #[serde(rename = "@start", skip_serializing_if = "Option::is_none")]
         start: Option<bool>,
         #[serde(rename = "Dimension", skip_serializing_if = "Vec::is_empty")]
@@ -309,7 +257,7 @@ enum VariableXml {
     },
     UInt64 {
         #[serde(flatten)]
-        common: Common,
+        common: VariableAttributes,
         #[serde(rename = "@min")]
         min: u64,
         #[serde(rename = "@max")]
@@ -319,7 +267,7 @@ enum VariableXml {
     },
     String {
         #[serde(flatten)]
-        common: Common,
+        common: VariableAttributes,
         #[serde(rename = "Start", skip_serializing_if = "Option::is_none")]
         start: Option<StartXml>,
     },
@@ -363,7 +311,7 @@ fn dependencies<M>(table: &VariableTable<M>, refs: &[u32], on_time: bool) -> Res
 
 fn model_variables<M>(table: &VariableTable<M>) -> Vec<VariableXml> {
     let time = VariableXml::Float64 {
-        common: Common {
+        common: VariableAttributes {
             name: "time".to_owned(),
             value_reference: time_value_reference(table),
             description: "Simulation time, the independent variable".to_owned(),
@@ -380,22 +328,12 @@ fn model_variables<M>(table: &VariableTable<M>) -> Vec<VariableXml> {
     };
     let scalars = table.scalars().iter().enumerate().map(|(vr, s)| {
         let v = &table.variables()[s.variable];
-        let common = Common {
-            name: if v.is_sized() {
-                v.name.clone()
-            } else {
-                v.element_name(s.element)
-            },
-            value_reference: vr as u32,
-            description: if v.is_array() {
-                format!("{}, component {}", v.description, s.element + 1)
-            } else {
-                v.description.clone()
-            },
-            causality: v.causality.as_str(),
-            variability: v.variability.as_str(),
-            initial: v.initial.map(|i| i.as_str()),
+        let name = if v.is_sized() {
+            v.name.clone()
+        } else {
+            v.element_name(s.element)
         };
+        let common = VariableAttributes::of(v, s.element, name, vr as u32);
         match &v.kind {
             Kind::Real { attrs, starts, .. } => VariableXml::Float64 {
                 common,
@@ -467,18 +405,11 @@ fn render<M: Model>(table: &VariableTable<M>) -> Result<String, String> {
         needs_completed_integrator_step: false,
         provides_evaluate_discrete_states: false,
     });
-    let experiment = M::default_experiment();
     let root = Root {
         fmi_version: "3.0",
         model_name: M::IDENTIFIER,
         instantiation_token: GUID_PLACEHOLDER.to_owned(),
-        description: M::DESCRIPTION,
-        author: "hexa-airship developers",
-        version: env!("CARGO_PKG_VERSION"),
-        license: "MIT OR Apache-2.0",
-        generation_tool: format!("hexa_airship {}", env!("CARGO_PKG_VERSION")),
-        generation_date_and_time: GENERATION_DATE,
-        variable_naming_convention: "structured",
+        attributes: ModelAttributes::of::<M>(),
         model_exchange,
         co_simulation: CoSimulation {
             common: InterfaceCommon::of::<M>(),
@@ -492,20 +423,8 @@ fn render<M: Model>(table: &VariableTable<M>) -> Result<String, String> {
         },
         unit_definitions: unit_definitions(table, &["s"])?,
         type_definitions: type_definitions(table),
-        log_categories: LogCategories {
-            categories: CATEGORIES
-                .iter()
-                .map(|c| CategoryXml {
-                    name: c.name,
-                    description: c.description,
-                })
-                .collect(),
-        },
-        default_experiment: DefaultExperimentXml {
-            start_time: experiment.start_time_s,
-            stop_time: experiment.stop_time_s,
-            step_size: experiment.step_size_s,
-        },
+        log_categories: LogCategories::all(),
+        default_experiment: DefaultExperimentXml::of::<M>(),
         model_variables: ModelVariables {
             variables: model_variables(table),
         },
@@ -515,12 +434,7 @@ fn render<M: Model>(table: &VariableTable<M>) -> Result<String, String> {
             initial_unknowns,
         },
     };
-    let mut body = String::new();
-    let mut serializer = quick_xml::se::Serializer::new(&mut body);
-    serializer.indent(' ', 2);
-    root.serialize(serializer)
-        .map_err(|e| format!("cannot write the FMI 3.0 model description of {}: {e}", M::IDENTIFIER))?;
-    Ok(format!("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n{body}\n"))
+    render_document::<M>("3.0", &root)
 }
 
 #[cfg(test)]

@@ -24,20 +24,12 @@
 //! entry points and have no mask here.
 
 use crate::fmi::core::ModelState;
-
-const fn bit(state: ModelState) -> u16 {
-    1 << state as u16
-}
-
-const INSTANTIATED: u16 = bit(ModelState::Instantiated);
-const CONFIGURATION: u16 = bit(ModelState::ConfigurationMode);
-const INITIALIZATION: u16 = bit(ModelState::InitializationMode);
-const EVENT: u16 = bit(ModelState::EventMode);
-const STEP: u16 = bit(ModelState::StepMode);
-const STEP_FAILED: u16 = bit(ModelState::StepFailed);
-const CONTINUOUS_TIME: u16 = bit(ModelState::ContinuousTimeMode);
-const TERMINATED: u16 = bit(ModelState::Terminated);
-const ERROR: u16 = bit(ModelState::Error);
+pub use crate::fmi::export::Interface;
+use crate::fmi::export::TableCall;
+use crate::fmi::export::state_bits::{
+    CONFIGURATION, CONTINUOUS_TIME, ERROR, EVALUATIONS, EVENT, INITIALIZATION, INSTANTIATED, STEP, STEP_FAILED,
+    TERMINATED, bit,
+};
 
 /// Super state "FMU State Setable": everything after instantiation.
 const ANY: u16 =
@@ -52,19 +44,6 @@ const WRITABLE_FLOAT: u16 =
 const WRITABLE: u16 = INSTANTIATED | CONFIGURATION | INITIALIZATION | EVENT | STEP | STEP_FAILED;
 /// Where partial derivatives may be asked for.
 const DERIVATIVES: u16 = INITIALIZATION | EVENT | STEP | STEP_FAILED | CONTINUOUS_TIME | TERMINATED | ERROR;
-/// Where model-exchange evaluations may be read.
-const EVALUATIONS: u16 = INITIALIZATION | EVENT | CONTINUOUS_TIME | TERMINATED | ERROR;
-
-/// The interface a function belongs to.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Interface {
-    /// Common to the interface types.
-    Both,
-    /// Co-simulation only.
-    CoSimulation,
-    /// Model exchange only.
-    ModelExchange,
-}
 
 /// The FMI 3.0 functions that take an instance and have a state mask.
 #[allow(missing_docs)]
@@ -340,6 +319,19 @@ impl Call {
     /// True if the FMI 3.0 state machine allows the call in `state`.
     pub fn allowed_in(self, state: ModelState) -> bool {
         self.mask() & bit(state) != 0
+    }
+}
+
+/// The export layer asks the table through [`TableCall`].
+impl TableCall for Call {
+    fn name(self) -> &'static str {
+        Call::name(self)
+    }
+    fn allowed_in(self, state: ModelState) -> bool {
+        Call::allowed_in(self, state)
+    }
+    fn interface(self) -> Interface {
+        Call::interface(self)
     }
 }
 

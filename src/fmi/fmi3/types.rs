@@ -2,7 +2,7 @@
 //! `fmi3PlatformTypes.h` and `fmi3FunctionTypes.h` (so that building needs
 //! no bindgen).
 
-use crate::fmi::core::Status;
+use crate::fmi::export::c_status::c_status;
 use std::ffi::{c_char, c_void};
 
 /// `fmi3Instance`: the opaque instance pointer.
@@ -24,33 +24,11 @@ pub type Fmi3Binary = *const Fmi3Byte;
 /// `fmi3Clock` (C99 `bool`).
 pub type Fmi3Clock = bool;
 
-/// `fmi3Status`.
-#[repr(C)]
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Fmi3Status {
-    /// fmi3OK
-    Ok = 0,
-    /// fmi3Warning
-    Warning = 1,
-    /// fmi3Discard
-    Discard = 2,
-    /// fmi3Error
-    Error = 3,
-    /// fmi3Fatal
-    Fatal = 4,
-}
-
-impl From<Status> for Fmi3Status {
-    fn from(status: Status) -> Self {
-        match status {
-            Status::Ok => Fmi3Status::Ok,
-            Status::Warning => Fmi3Status::Warning,
-            Status::Discard => Fmi3Status::Discard,
-            Status::Error => Fmi3Status::Error,
-            Status::Fatal => Fmi3Status::Fatal,
-        }
-    }
-}
+c_status!(
+    /// `fmi3Status`.
+    Fmi3Status,
+    "fmi3"
+);
 
 /// `fmi3DependencyKind` (a C enum).
 pub type Fmi3DependencyKind = std::ffi::c_int;

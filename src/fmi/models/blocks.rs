@@ -2,8 +2,8 @@
 //! mission, and the plant's outputs. Each block names its variables once.
 
 use super::attitude_outputs::AttitudeOutputs;
-use hexa_airship_model::control::{ControllerOutput, Leg, Mission, Reference};
 use crate::fmi::core::{DefaultExperiment, RealAttrs, Refs, TableBuilder, Variability};
+use hexa_airship_model::control::{ControllerOutput, Leg, Mission, Reference};
 use hexa_airship_model::numerics::short;
 use hexa_airship_model::params::{Ambient, ControllerParams, VehicleParams};
 use hexa_airship_model::physics::{Plant, PlantInput, PlantState, StaticBalance};

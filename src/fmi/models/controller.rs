@@ -13,10 +13,10 @@ use super::blocks::{
     HEADING_RANGE_RAD, MissionLegs, POSITION_RANGE_M, command_outputs, controller_parameters, mission_legs_parameter,
     mission_parameters, reference_outputs, thrust_saturated_output, vehicle_parameters,
 };
-use hexa_airship_model::control::{Controller, ControllerOutput, Measurement, Mission, Reference, SampledController};
 use crate::fmi::core::{
     CoSimulation, DefaultExperiment, Model, Outcome, RealAttrs, StepError, TableBuilder, VariableTable,
 };
+use hexa_airship_model::control::{Controller, ControllerOutput, Measurement, Mission, Reference, SampledController};
 use hexa_airship_model::frames::attitude_matrix_from_quaternion;
 use hexa_airship_model::params::ControllerParams;
 use hexa_airship_model::sim::{ThrustVerdict, ThrustWatch};

@@ -5,11 +5,10 @@ use super::blocks::{
     ROTOR_COMMAND_RANGE_RAD_S, ambient_parameters, check_integration_step, check_state, disturbance_inputs,
     integration_step_parameter, mission_parameters, plant_outputs, vehicle_parameters,
 };
-use hexa_airship_model::control::Mission;
 use crate::fmi::core::{
-    CoSimulation, DefaultExperiment, ExchangeInstance, Model, ModelExchange, Outcome, RealAttrs, Session, StepError,
-    TableBuilder, VariableTable,
+    CoSimulation, DefaultExperiment, Model, ModelExchange, Outcome, RealAttrs, StepError, TableBuilder, VariableTable,
 };
+use hexa_airship_model::control::Mission;
 use hexa_airship_model::params::{Ambient, VehicleParams};
 use hexa_airship_model::physics::{Plant, PlantInput, PlantState, STATE_DIM};
 use nalgebra::{SVector, Vector3};
@@ -286,10 +285,6 @@ impl Model for PlantFmu {
     fn refresh_outputs(&mut self) -> Result<Outcome, String> {
         self.attitude.refresh(&self.state);
         Ok(Outcome::Ok)
-    }
-
-    fn exchange_view(session: &mut Session<Self>) -> Option<&mut dyn ExchangeInstance> {
-        Some(session)
     }
 
     fn documentation_html() -> &'static str {

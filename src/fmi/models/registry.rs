@@ -12,13 +12,25 @@
 //! found by `fmi3Instantiate*` only.
 
 use super::{ClosedLoopFmu, ControllerFmu, EnsembleFmu, PassThroughFmu, PlantFmu};
-use crate::fmi::core::CoSimulation;
+use crate::fmi::core::{ExchangeInstance, ExportedModel, Session};
 
 /// Something done for each model type.
 pub trait Visitor {
     /// Called once per model, in [`for_each_model`]'s order.
-    fn visit<M: CoSimulation>(&mut self);
+    fn visit<M: ExportedModel>(&mut self);
 }
+
+/// The plant is the one model with continuous states: its sessions serve
+/// model exchange too.
+impl ExportedModel for PlantFmu {
+    fn exchange_view(session: &mut Session<Self>) -> Option<&mut dyn ExchangeInstance> {
+        Some(session)
+    }
+}
+impl ExportedModel for ControllerFmu {}
+impl ExportedModel for ClosedLoopFmu {}
+impl ExportedModel for EnsembleFmu {}
+impl ExportedModel for PassThroughFmu {}
 
 /// Visits the plant, the controller and the closed loop, in that order.
 pub fn for_each_model(visitor: &mut impl Visitor) {
@@ -66,7 +78,7 @@ pub fn for_each_instantiable_model(visitor: &mut impl Visitor) {
 pub fn identifiers() -> Vec<&'static str> {
     struct Names(Vec<&'static str>);
     impl Visitor for Names {
-        fn visit<M: CoSimulation>(&mut self) {
+        fn visit<M: ExportedModel>(&mut self) {
             self.0.push(M::IDENTIFIER);
         }
     }
@@ -83,7 +95,7 @@ mod tests {
     fn the_guid_caches_have_a_cell_per_instantiable_model() {
         struct Count(usize);
         impl Visitor for Count {
-            fn visit<M: CoSimulation>(&mut self) {
+            fn visit<M: ExportedModel>(&mut self) {
                 self.0 += 1;
             }
         }
