@@ -135,6 +135,33 @@ impl VariableAttributes {
     }
 }
 
+/// The elements that end `<fmiModelDescription>` in both versions: the log
+/// categories, the default experiment, then the version's variables (`V`)
+/// and model structure (`S`).
+#[derive(Serialize)]
+pub struct DocumentEnd<V, S> {
+    #[serde(rename = "LogCategories")]
+    log_categories: LogCategories,
+    #[serde(rename = "DefaultExperiment")]
+    default_experiment: DefaultExperimentXml,
+    #[serde(rename = "ModelVariables")]
+    model_variables: V,
+    #[serde(rename = "ModelStructure")]
+    model_structure: S,
+}
+
+impl<V, S> DocumentEnd<V, S> {
+    /// The end of `M`'s description.
+    pub fn of<M: Model>(model_variables: V, model_structure: S) -> Self {
+        Self {
+            log_categories: LogCategories::all(),
+            default_experiment: DefaultExperimentXml::of::<M>(),
+            model_variables,
+            model_structure,
+        }
+    }
+}
+
 /// The XML document of `root`, the FMI `fmi_version` description of `M`.
 pub fn render_document<M: Model>(fmi_version: &str, root: &impl Serialize) -> Result<String, String> {
     let failed = |e: quick_xml::SeError| {

@@ -27,18 +27,40 @@ pub(crate) struct Arrays<P> {
     pub(crate) n_values: usize,
 }
 
-fn counted<V: Version>(
-    h: &mut Handle<V>,
+/// What a get and a set call share: the counts checked by the version's
+/// rule, then the value-reference array and the value array (`to_values`)
+/// turned into slices (null refused), then `run`.
+///
+/// # Safety
+/// `c` as for [`serve`]; `a.vrs` holds `a.nvr` elements or is null (refused
+/// when `a.nvr` is not 0); `to_values` is sound for `a.values` and `a.n_values`.
+unsafe fn counted<V: Version, P, S>(
+    c: *mut c_void,
     call: V::Call,
-    nvr: usize,
-    n_values: usize,
+    a: Arrays<P>,
     arrays: bool,
-) -> Result<(), Status> {
-    V::check_counts(h.inner.as_mut(), &h.facts, call, nvr, n_values, arrays)
-}
-
-fn null_arrays<V: Version>(h: &mut Handle<V>, call: V::Call) -> Status {
-    h.null(call, &format!("{} or {}", V::VRS, V::VALUES))
+    trace: impl FnOnce() -> String,
+    to_values: impl FnOnce(P, usize) -> Option<S>,
+    run: impl FnOnce(&mut Handle<V>, &[u32], S) -> Status,
+) -> V::CStatus {
+    let Arrays {
+        vrs,
+        nvr,
+        values,
+        n_values,
+    } = a;
+    let body = |h: &mut Handle<V>| {
+        if let Err(status) = V::check_counts(h.inner.as_mut(), &h.facts, call, nvr, n_values, arrays) {
+            return status;
+        }
+        // SAFETY: `nvr` elements by the caller's contract.
+        let (Some(vrs), Some(values)) = (unsafe { slice(vrs, nvr) }, to_values(values, n_values)) else {
+            return h.null(call, &format!("{} or {}", V::VRS, V::VALUES));
+        };
+        run(h, vrs, values)
+    };
+    // SAFETY: `c` by the caller's contract.
+    unsafe { serve::<V>(c, call, trace, body) }
 }
 
 /// A get call: counts, slices, then `read` (which writes nothing unless it
@@ -55,25 +77,12 @@ pub(crate) unsafe fn get<V: Version, T>(
     arrays: bool,
     read: impl FnOnce(&mut Handle<V>, &[u32], &mut [T]) -> Status,
 ) -> V::CStatus {
-    let Arrays {
-        vrs,
-        nvr,
-        values,
-        n_values,
-    } = a;
+    let nvr = a.nvr;
     let trace = || format!("{}({}={nvr})", call.name(), V::NVR);
-    let body = |h: &mut Handle<V>| {
-        if let Err(status) = counted(h, call, nvr, n_values, arrays) {
-            return status;
-        }
-        // SAFETY: arrays of the given lengths by the caller's contract.
-        let (Some(vrs), Some(out)) = (unsafe { slice(vrs, nvr) }, unsafe { slice_mut(values, n_values) }) else {
-            return null_arrays(h, call);
-        };
-        read(h, vrs, out)
-    };
-    // SAFETY: `c` by the caller's contract.
-    unsafe { serve::<V>(c, call, trace, body) }
+    // SAFETY: `values` holds `n_values` writable elements by the caller's contract.
+    let to_values = |values, n_values| unsafe { slice_mut(values, n_values) };
+    // SAFETY: by the caller's contract.
+    unsafe { counted::<V, _, _>(c, call, a, arrays, trace, to_values, read) }
 }
 
 /// A set call: counts, slices, then `write`. With `traced`, the call trace
@@ -90,41 +99,27 @@ pub(crate) unsafe fn set<V: Version, T: Debug>(
     traced: bool,
     write: impl FnOnce(&mut Handle<V>, &[u32], &[T]) -> Status,
 ) -> V::CStatus {
-    let Arrays {
-        vrs,
-        nvr,
-        values,
-        n_values,
-    } = a;
+    let (vrs, nvr, values, n_values) = (a.vrs, a.nvr, a.values, a.n_values);
     let trace = || {
-        if traced {
-            // SAFETY: arrays of the given lengths by the caller's contract
-            // (read only when the trace is on, and only for short calls).
-            let shown = (nvr <= TRACED_VALUES && n_values <= TRACED_VALUES)
-                .then(|| unsafe { slice(vrs, nvr).zip(slice(values, n_values)) });
-            format!(
-                "{}({}={nvr}, {}, {} = {shown:?})",
-                call.name(),
-                V::NVR,
-                V::VRS,
-                V::VALUES
-            )
-        } else {
-            format!("{}({}={nvr})", call.name(), V::NVR)
+        if !traced {
+            return format!("{}({}={nvr})", call.name(), V::NVR);
         }
+        // SAFETY: arrays of the given lengths by the caller's contract
+        // (read only when the trace is on, and only for short calls).
+        let shown = (nvr <= TRACED_VALUES && n_values <= TRACED_VALUES)
+            .then(|| unsafe { slice(vrs, nvr).zip(slice(values, n_values)) });
+        format!(
+            "{}({}={nvr}, {}, {} = {shown:?})",
+            call.name(),
+            V::NVR,
+            V::VRS,
+            V::VALUES
+        )
     };
-    let body = |h: &mut Handle<V>| {
-        if let Err(status) = counted(h, call, nvr, n_values, arrays) {
-            return status;
-        }
-        // SAFETY: arrays of the given lengths by the caller's contract.
-        let (Some(vrs), Some(values)) = (unsafe { slice(vrs, nvr) }, unsafe { slice(values, n_values) }) else {
-            return null_arrays(h, call);
-        };
-        write(h, vrs, values)
-    };
-    // SAFETY: `c` by the caller's contract.
-    unsafe { serve::<V>(c, call, trace, body) }
+    // SAFETY: `values` holds `n_values` readable elements by the caller's contract.
+    let to_values = |values, n_values| unsafe { slice(values, n_values) };
+    // SAFETY: by the caller's contract.
+    unsafe { counted::<V, _, _>(c, call, a, arrays, trace, to_values, write) }
 }
 
 /// Reads into a buffer of Rust values and writes them to `out` as C values

@@ -29,6 +29,25 @@ pub trait TableCall: Copy {
     fn interface(self) -> Interface;
 }
 
+/// Implements [`TableCall`] for a state table's `Call` by its own `name`,
+/// `allowed_in` and `interface`.
+macro_rules! table_call {
+    ($call:ty) => {
+        impl $crate::fmi::export::TableCall for $call {
+            fn name(self) -> &'static str {
+                <$call>::name(self)
+            }
+            fn allowed_in(self, state: $crate::fmi::core::ModelState) -> bool {
+                <$call>::allowed_in(self, state)
+            }
+            fn interface(self) -> $crate::fmi::export::Interface {
+                <$call>::interface(self)
+            }
+        }
+    };
+}
+pub(crate) use table_call;
+
 /// One FMI version, as the export layer serves it.
 pub trait Version: Sized + 'static {
     /// The state table's functions.

@@ -1,9 +1,7 @@
 //! The FMI 2.0 `modelDescription.xml` of a model, written from its variable
 //! table with serde + quick-xml, and its GUID: the hash of the rendered file.
 
-use crate::fmi::core::description_xml::{
-    DefaultExperimentXml, LogCategories, ModelAttributes, VariableAttributes, render_document,
-};
+use crate::fmi::core::description_xml::{DocumentEnd, ModelAttributes, VariableAttributes, render_document};
 use crate::fmi::core::hash::{GUID_PLACEHOLDER, stamp_guid};
 use crate::fmi::core::unit_xml::{UnitDefinitions, unit_definitions};
 use crate::fmi::core::{Causality, Kind, Model, VariableTable};
@@ -44,14 +42,8 @@ struct Root {
     co_simulation: CoSimulation,
     #[serde(rename = "UnitDefinitions")]
     unit_definitions: UnitDefinitions,
-    #[serde(rename = "LogCategories")]
-    log_categories: LogCategories,
-    #[serde(rename = "DefaultExperiment")]
-    default_experiment: DefaultExperimentXml,
-    #[serde(rename = "ModelVariables")]
-    model_variables: ModelVariables,
-    #[serde(rename = "ModelStructure")]
-    model_structure: ModelStructure,
+    #[serde(flatten)]
+    end: DocumentEnd<ModelVariables, ModelStructure>,
 }
 
 /// `<ModelExchange>`: written for a model with continuous states.
@@ -274,18 +266,18 @@ fn render<M: Model>(table: &VariableTable<M>) -> Result<String, String> {
             provides_directional_derivative: false,
         },
         unit_definitions: unit_definitions(table, &[])?,
-        log_categories: LogCategories::all(),
-        default_experiment: DefaultExperimentXml::of::<M>(),
-        model_variables: ModelVariables {
-            variables: scalar_variables(table)?,
-        },
-        model_structure: ModelStructure {
-            outputs: Unknowns { unknowns: outputs },
-            derivatives: (!derivatives.is_empty()).then_some(Unknowns { unknowns: derivatives }),
-            initial_unknowns: Unknowns {
-                unknowns: initial_unknowns,
+        end: DocumentEnd::of::<M>(
+            ModelVariables {
+                variables: scalar_variables(table)?,
             },
-        },
+            ModelStructure {
+                outputs: Unknowns { unknowns: outputs },
+                derivatives: (!derivatives.is_empty()).then_some(Unknowns { unknowns: derivatives }),
+                initial_unknowns: Unknowns {
+                    unknowns: initial_unknowns,
+                },
+            },
+        ),
     };
     render_document::<M>("2.0", &root)
 }

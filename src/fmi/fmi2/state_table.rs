@@ -17,11 +17,11 @@
 
 use crate::fmi::core::ModelState;
 pub use crate::fmi::export::Interface;
-use crate::fmi::export::TableCall;
 use crate::fmi::export::state_bits::{
     CONTINUOUS_TIME, ERROR, EVALUATIONS, EVENT, INITIALIZATION, INSTANTIATED, STEP as STEP_COMPLETE, STEP_FAILED,
     TERMINATED, bit,
 };
+use crate::fmi::export::version::table_call;
 
 /// A state mask: one bit per [`ModelState`].
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -278,18 +278,7 @@ impl Call {
     }
 }
 
-/// The export layer asks the table through [`TableCall`].
-impl TableCall for Call {
-    fn name(self) -> &'static str {
-        Call::name(self)
-    }
-    fn allowed_in(self, state: ModelState) -> bool {
-        Call::allowed_in(self, state)
-    }
-    fn interface(self) -> Interface {
-        Call::interface(self)
-    }
-}
+table_call!(Call);
 
 #[cfg(test)]
 #[allow(clippy::expect_used)]

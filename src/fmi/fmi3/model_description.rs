@@ -14,9 +14,7 @@
 //! come from a `<Float64Type>` it names as its `declaredType` (the form the
 //! FMI 3.0 Reference FMUs use, and the one the Rust `fmi` crate 0.8.0 reads).
 
-use crate::fmi::core::description_xml::{
-    DefaultExperimentXml, LogCategories, ModelAttributes, VariableAttributes, render_document,
-};
+use crate::fmi::core::description_xml::{DocumentEnd, ModelAttributes, VariableAttributes, render_document};
 use crate::fmi::core::hash::{GUID_PLACEHOLDER, stamp_guid};
 use crate::fmi::core::unit_xml::{UnitDefinitions, unit_definitions};
 use crate::fmi::core::{Causality, Kind, Model, Variable, VariableTable};
@@ -65,14 +63,8 @@ struct Root {
     unit_definitions: UnitDefinitions,
     #[serde(rename = "TypeDefinitions")]
     type_definitions: TypeDefinitions,
-    #[serde(rename = "LogCategories")]
-    log_categories: LogCategories,
-    #[serde(rename = "DefaultExperiment")]
-    default_experiment: DefaultExperimentXml,
-    #[serde(rename = "ModelVariables")]
-    model_variables: ModelVariables,
-    #[serde(rename = "ModelStructure")]
-    model_structure: ModelStructure,
+    #[serde(flatten)]
+    end: DocumentEnd<ModelVariables, ModelStructure>,
 }
 
 /// The attributes every interface type has (`fmi3InterfaceType`).
@@ -423,16 +415,16 @@ fn render<M: Model>(table: &VariableTable<M>) -> Result<String, String> {
         },
         unit_definitions: unit_definitions(table, &["s"])?,
         type_definitions: type_definitions(table),
-        log_categories: LogCategories::all(),
-        default_experiment: DefaultExperimentXml::of::<M>(),
-        model_variables: ModelVariables {
-            variables: model_variables(table),
-        },
-        model_structure: ModelStructure {
-            outputs,
-            derivatives,
-            initial_unknowns,
-        },
+        end: DocumentEnd::of::<M>(
+            ModelVariables {
+                variables: model_variables(table),
+            },
+            ModelStructure {
+                outputs,
+                derivatives,
+                initial_unknowns,
+            },
+        ),
     };
     render_document::<M>("3.0", &root)
 }

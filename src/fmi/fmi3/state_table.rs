@@ -25,11 +25,11 @@
 
 use crate::fmi::core::ModelState;
 pub use crate::fmi::export::Interface;
-use crate::fmi::export::TableCall;
 use crate::fmi::export::state_bits::{
     CONFIGURATION, CONTINUOUS_TIME, ERROR, EVALUATIONS, EVENT, INITIALIZATION, INSTANTIATED, STEP, STEP_FAILED,
     TERMINATED, bit,
 };
+use crate::fmi::export::version::table_call;
 
 /// Super state "FMU State Setable": everything after instantiation.
 const ANY: u16 =
@@ -322,18 +322,7 @@ impl Call {
     }
 }
 
-/// The export layer asks the table through [`TableCall`].
-impl TableCall for Call {
-    fn name(self) -> &'static str {
-        Call::name(self)
-    }
-    fn allowed_in(self, state: ModelState) -> bool {
-        Call::allowed_in(self, state)
-    }
-    fn interface(self) -> Interface {
-        Call::interface(self)
-    }
-}
+table_call!(Call);
 
 #[cfg(test)]
 mod tests {
