@@ -84,6 +84,16 @@ pub(crate) unsafe fn serve<V: Version>(
     status.into()
 }
 
+/// Refuses `call`, a function this FMU declares it does not provide, with
+/// the reason (`why`), once the state table allows it like any call.
+///
+/// # Safety
+/// As for [`serve`].
+pub(crate) unsafe fn not_provided<V: Version>(c: *mut c_void, call: V::Call, why: &str) -> V::CStatus {
+    // SAFETY: by the caller's contract.
+    unsafe { serve::<V>(c, call, named(call), |h: &mut Handle<V>| h.not_provided(call, why)) }
+}
+
 /// Refuses `function`, which this FMU does not provide and whose state
 /// table row does not exist, in any state, with the reason.
 ///

@@ -5,8 +5,8 @@
 use super::state_table::Call;
 use super::types::*;
 use super::version::{Fmi2, Fmi2Instance};
-use crate::fmi::core::Status;
-use crate::fmi::export::serve::{named, serve};
+use crate::fmi::core::{Instance, Status};
+use crate::fmi::export::serve::{named, not_provided, serve};
 use std::ffi::c_int;
 
 /// `fmi2GetDirectionalDerivative`: not provided.
@@ -24,12 +24,13 @@ pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
     _dv_known: *const f64,
     _dv_unknown: *mut f64,
 ) -> Fmi2Status {
-    let call = Call::GetDirectionalDerivative;
     // SAFETY: forwarded contract.
     unsafe {
-        serve::<Fmi2>(c, call, named(call), |inst| {
-            inst.not_provided(call, "providesDirectionalDerivative = false")
-        })
+        not_provided::<Fmi2>(
+            c,
+            Call::GetDirectionalDerivative,
+            "providesDirectionalDerivative = false",
+        )
     }
 }
 
@@ -46,13 +47,8 @@ pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
     _order: *const c_int,
     _value: *const f64,
 ) -> Fmi2Status {
-    let call = Call::SetRealInputDerivatives;
     // SAFETY: forwarded contract.
-    unsafe {
-        serve::<Fmi2>(c, call, named(call), |inst| {
-            inst.not_provided(call, "canInterpolateInputs = false")
-        })
-    }
+    unsafe { not_provided::<Fmi2>(c, Call::SetRealInputDerivatives, "canInterpolateInputs = false") }
 }
 
 /// `fmi2GetRealOutputDerivatives`: not provided.
@@ -68,13 +64,8 @@ pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
     _order: *const c_int,
     _value: *mut f64,
 ) -> Fmi2Status {
-    let call = Call::GetRealOutputDerivatives;
     // SAFETY: forwarded contract.
-    unsafe {
-        serve::<Fmi2>(c, call, named(call), |inst| {
-            inst.not_provided(call, "maxOutputDerivativeOrder = 0")
-        })
-    }
+    unsafe { not_provided::<Fmi2>(c, Call::GetRealOutputDerivatives, "maxOutputDerivativeOrder = 0") }
 }
 
 /// `fmi2DoStep`.
@@ -118,6 +109,44 @@ pub unsafe extern "C" fn fmi2CancelStep(c: Fmi2Component) -> Fmi2Status {
     unsafe { serve::<Fmi2>(c, call, named(call), |_| Status::Error) }
 }
 
+/// The status kind a query answers, and how it reads the answer.
+type Answer<T> = Option<(Fmi2StatusKind, fn(&dyn Instance) -> T)>;
+
+/// The shape of the five status queries: `value` is checked, then written
+/// with the status of `kind` if it is the one this query answers
+/// (`answered`); any other is `fmi2Discard`, as the standard asks for
+/// unavailable information.
+///
+/// # Safety
+/// `c` as for [`serve`]; `value` is null (refused) or writable.
+unsafe fn status_query<T>(
+    c: Fmi2Component,
+    call: Call,
+    kind: Fmi2StatusKind,
+    value: *mut T,
+    answered: Answer<T>,
+) -> Fmi2Status {
+    let trace = || match answered {
+        Some(_) => format!("{}(kind={kind})", call.name()),
+        None => call.name().to_owned(),
+    };
+    let body = |inst: &mut Fmi2Instance| {
+        if value.is_null() {
+            return inst.null(call, "value");
+        }
+        match answered {
+            Some((answers, read)) if kind == answers => {
+                // SAFETY: checked non-null; writable by the contract.
+                unsafe { value.write(read(inst.inner.as_ref())) };
+                Status::Ok
+            }
+            _ => Status::Discard,
+        }
+    };
+    // SAFETY: forwarded contract.
+    unsafe { serve::<Fmi2>(c, call, trace, body) }
+}
+
 /// `fmi2GetStatus`: no step is ever pending, so there is no status to give
 /// (`fmi2Discard`, as the standard asks for unavailable information).
 ///
@@ -125,18 +154,9 @@ pub unsafe extern "C" fn fmi2CancelStep(c: Fmi2Component) -> Fmi2Status {
 /// `c` is null or a live instance (one from `fmi2Instantiate`, not yet freed, used by one
 /// thread at a time); `value` is null (refused) or writable.
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2GetStatus(c: Fmi2Component, _kind: Fmi2StatusKind, value: *mut Fmi2Status) -> Fmi2Status {
-    let call = Call::GetStatus;
+pub unsafe extern "C" fn fmi2GetStatus(c: Fmi2Component, kind: Fmi2StatusKind, value: *mut Fmi2Status) -> Fmi2Status {
     // SAFETY: forwarded contract.
-    unsafe {
-        serve::<Fmi2>(c, call, named(call), |inst| {
-            if value.is_null() {
-                inst.null(call, "value")
-            } else {
-                Status::Discard
-            }
-        })
-    }
+    unsafe { status_query(c, Call::GetStatus, kind, value, None) }
 }
 
 /// `fmi2GetRealStatus`: `fmi2LastSuccessfulTime`.
@@ -146,20 +166,16 @@ pub unsafe extern "C" fn fmi2GetStatus(c: Fmi2Component, _kind: Fmi2StatusKind, 
 /// thread at a time); `value` is null (refused) or writable.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2GetRealStatus(c: Fmi2Component, kind: Fmi2StatusKind, value: *mut f64) -> Fmi2Status {
-    let call = Call::GetRealStatus;
-    let body = |inst: &mut Fmi2Instance| {
-        if value.is_null() {
-            return inst.null(call, "value");
-        }
-        if kind != FMI2_LAST_SUCCESSFUL_TIME {
-            return Status::Discard;
-        }
-        // SAFETY: checked non-null; writable by the contract.
-        unsafe { *value = inst.inner.last_successful_time_s() };
-        Status::Ok
-    };
     // SAFETY: forwarded contract.
-    unsafe { serve::<Fmi2>(c, call, || format!("{}(kind={kind})", call.name()), body) }
+    unsafe {
+        status_query(
+            c,
+            Call::GetRealStatus,
+            kind,
+            value,
+            Some((FMI2_LAST_SUCCESSFUL_TIME, |i| i.last_successful_time_s())),
+        )
+    }
 }
 
 /// `fmi2GetIntegerStatus`: no Integer status exists.
@@ -168,22 +184,9 @@ pub unsafe extern "C" fn fmi2GetRealStatus(c: Fmi2Component, kind: Fmi2StatusKin
 /// `c` is null or a live instance (one from `fmi2Instantiate`, not yet freed, used by one
 /// thread at a time); `value` is null (refused) or writable.
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2GetIntegerStatus(
-    c: Fmi2Component,
-    _kind: Fmi2StatusKind,
-    value: *mut c_int,
-) -> Fmi2Status {
-    let call = Call::GetIntegerStatus;
+pub unsafe extern "C" fn fmi2GetIntegerStatus(c: Fmi2Component, kind: Fmi2StatusKind, value: *mut c_int) -> Fmi2Status {
     // SAFETY: forwarded contract.
-    unsafe {
-        serve::<Fmi2>(c, call, named(call), |inst| {
-            if value.is_null() {
-                inst.null(call, "value")
-            } else {
-                Status::Discard
-            }
-        })
-    }
+    unsafe { status_query(c, Call::GetIntegerStatus, kind, value, None) }
 }
 
 /// `fmi2GetBooleanStatus`: `fmi2Terminated` (true once a step was discarded).
@@ -197,20 +200,16 @@ pub unsafe extern "C" fn fmi2GetBooleanStatus(
     kind: Fmi2StatusKind,
     value: *mut Fmi2Boolean,
 ) -> Fmi2Status {
-    let call = Call::GetBooleanStatus;
-    let body = |inst: &mut Fmi2Instance| {
-        if value.is_null() {
-            return inst.null(call, "value");
-        }
-        if kind != FMI2_TERMINATED {
-            return Status::Discard;
-        }
-        // SAFETY: checked non-null; writable by the contract.
-        unsafe { *value = Fmi2Boolean::from(inst.inner.wants_to_terminate()) };
-        Status::Ok
-    };
     // SAFETY: forwarded contract.
-    unsafe { serve::<Fmi2>(c, call, || format!("{}(kind={kind})", call.name()), body) }
+    unsafe {
+        status_query(
+            c,
+            Call::GetBooleanStatus,
+            kind,
+            value,
+            Some((FMI2_TERMINATED, |i| Fmi2Boolean::from(i.wants_to_terminate()))),
+        )
+    }
 }
 
 /// `fmi2GetStringStatus`: no step is ever pending, so there is no status text.
@@ -221,18 +220,9 @@ pub unsafe extern "C" fn fmi2GetBooleanStatus(
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2GetStringStatus(
     c: Fmi2Component,
-    _kind: Fmi2StatusKind,
+    kind: Fmi2StatusKind,
     value: *mut Fmi2String,
 ) -> Fmi2Status {
-    let call = Call::GetStringStatus;
     // SAFETY: forwarded contract.
-    unsafe {
-        serve::<Fmi2>(c, call, named(call), |inst| {
-            if value.is_null() {
-                inst.null(call, "value")
-            } else {
-                Status::Discard
-            }
-        })
-    }
+    unsafe { status_query(c, Call::GetStringStatus, kind, value, None) }
 }

@@ -6,15 +6,15 @@
 use super::state_table::Call;
 use super::types::*;
 use super::version::Fmi3;
-use crate::fmi::export::serve::{named, refuse, serve};
+use crate::fmi::export::serve::refuse;
 
 /// A function with a state mask that this FMU declares it does not provide.
 ///
 /// # Safety
 /// See [`super::entry`].
-pub(super) unsafe fn not_provided(instance: Fmi3InstanceHandle, call: Call, why: &'static str) -> Fmi3Status {
-    // SAFETY: forwarded contract.
-    unsafe { serve::<Fmi3>(instance, call, named(call), |inst| inst.not_provided(call, why)) }
+unsafe fn not_provided(instance: Fmi3InstanceHandle, call: Call, why: &str) -> Fmi3Status {
+    // SAFETY: the exported caller forwards its contract.
+    unsafe { crate::fmi::export::serve::not_provided::<Fmi3>(instance, call, why) }
 }
 
 /// `fmi3GetNumberOfVariableDependencies`: not provided (the dependencies
