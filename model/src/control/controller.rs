@@ -7,6 +7,7 @@ use super::attitude::{AttitudeCommandOf, AttitudeLaw, HeadingCmd, rows_of};
 use super::mission::Reference;
 use super::position::PositionLaw;
 use crate::frames::Euler123;
+use crate::numerics::isa::{InstructionSet, Kernel, Supported};
 use crate::numerics::lanes::Real;
 use crate::params::{ControllerParams, ParamError};
 use crate::physics::StaticBalance;
@@ -152,16 +153,23 @@ impl Controller {
 
     /// One controller sample, without changing the controller:
     /// (32)-(35), (39)-(42), (37)-(38), (43)-(44).
+    ///
+    /// An entry of the instruction-set dispatch ([`crate::numerics::isa`]),
+    /// since the controller FMU calls it on its own: the sample runs in the
+    /// copy compiled for [`InstructionSet::preferred`], the same bits on each.
     pub fn evaluate(&self, reference: &Reference, y: &Measurement) -> ControllerOutput {
-        self.evaluate_at_heading(reference, &HeadingCmd::new(reference.heading_rad), y)
+        InstructionSet::preferred().run(Evaluate {
+            controller: self,
+            reference,
+            heading: &HeadingCmd::new(reference.heading_rad),
+            y,
+        })
     }
 
     /// [`Controller::evaluate`] with the sine and cosine of the heading command
-    /// kept by the caller: `heading` is [`HeadingCmd::new`] of
-    /// `reference.heading_rad`.
-    ///
-    /// On a processor with AVX2 and FMA this runs a copy compiled for them
-    /// (same bits: [`crate::numerics::has_avx2_fma`]).
+    /// kept by the caller (`heading` is [`HeadingCmd::new`] of
+    /// `reference.heading_rad`), compiled for the instruction set of its
+    /// caller: no dispatch (the closed loop's kernel calls it).
     #[inline(always)]
     pub fn evaluate_at_heading(
         &self,
@@ -169,31 +177,6 @@ impl Controller {
         heading: &HeadingCmd,
         y: &Measurement,
     ) -> ControllerOutput {
-        #[cfg(target_arch = "x86_64")]
-        if crate::numerics::has_avx2_fma() {
-            #[allow(unsafe_code)] // calling a `target_feature` function, as the ensemble's dispatch does
-            // SAFETY: the processor has both features (checked just above).
-            return unsafe { self.evaluate_avx2(reference, heading, y) };
-        }
-        self.evaluate_baseline(reference, heading, y)
-    }
-
-    /// [`Controller::evaluate_at_heading`] compiled for AVX2 and FMA.
-    #[cfg(target_arch = "x86_64")]
-    #[target_feature(enable = "avx2,fma")]
-    fn evaluate_avx2(&self, reference: &Reference, heading: &HeadingCmd, y: &Measurement) -> ControllerOutput {
-        self.evaluate_scalar(reference, heading, y)
-    }
-
-    /// [`Controller::evaluate_at_heading`] for the target's baseline.
-    #[inline(never)]
-    fn evaluate_baseline(&self, reference: &Reference, heading: &HeadingCmd, y: &Measurement) -> ControllerOutput {
-        self.evaluate_scalar(reference, heading, y)
-    }
-
-    /// [`Controller::evaluate_at_heading`] for the instruction set of its caller.
-    #[inline(always)]
-    fn evaluate_scalar(&self, reference: &Reference, heading: &HeadingCmd, y: &Measurement) -> ControllerOutput {
         let lanes = MeasurementOf {
             position_m: y.position_m.data.0[0],
             velocity_m_s: y.velocity_m_s.data.0[0],
@@ -287,6 +270,23 @@ pub struct ControllerOutputOf<R> {
     pub attitude_cmd_rad: [R; 3],
 }
 
+/// The kernel of [`Controller::evaluate`].
+struct Evaluate<'a> {
+    controller: &'a Controller,
+    reference: &'a Reference,
+    heading: &'a HeadingCmd,
+    y: &'a Measurement,
+}
+
+impl Kernel for Evaluate<'_> {
+    type Output = ControllerOutput;
+    #[inline(always)]
+    fn run(self, _isa: Supported) -> ControllerOutput {
+        self.controller
+            .evaluate_at_heading(self.reference, self.heading, self.y)
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -323,9 +323,9 @@ mod tests {
     }
 
     #[test]
-    fn the_avx2_copy_of_evaluate_gives_the_baseline_bits() {
-        // Controller::evaluate runs the AVX2+FMA copy when the processor has
-        // it; the code compiled for the baseline must give the same bits.
+    fn every_copy_of_evaluate_gives_the_baseline_bits() {
+        // Controller::evaluate runs the copy of the preferred instruction
+        // set; the code compiled for every other must give the same bits.
         let mut c = Controller::new(ControllerParams::default()).unwrap();
         c.set_previous_rotor_cmd_rad_s(Vector6::new(690.0, 720.0, 700.0, 705.0, 698.0, 712.0));
         let reference = Reference {
@@ -352,15 +352,19 @@ mod tests {
             v
         };
         let heading = HeadingCmd::new(reference.heading_rad);
-        let baseline = c.evaluate_baseline(&reference, &heading, &y);
+        let copy = |isa: InstructionSet| {
+            isa.run(Evaluate {
+                controller: &c,
+                reference: &reference,
+                heading: &heading,
+                y: &y,
+            })
+        };
+        let baseline = copy(InstructionSet::Baseline);
         assert!(baseline.torque_cmd_b_n_m.norm() > 0.01, "{}", baseline.torque_cmd_b_n_m);
         assert_eq!(bits(&c.evaluate(&reference, &y)), bits(&baseline));
-        #[cfg(target_arch = "x86_64")]
-        if crate::numerics::has_avx2_fma() {
-            #[allow(unsafe_code)]
-            // SAFETY: the processor has both features (checked just above).
-            let avx2 = unsafe { c.evaluate_avx2(&reference, &heading, &y) };
-            assert_eq!(bits(&avx2), bits(&baseline));
+        for isa in InstructionSet::supported() {
+            assert_eq!(bits(&copy(isa)), bits(&baseline), "{isa:?}");
         }
     }
 

@@ -40,6 +40,7 @@ use crate::frames::{
     Euler123, attitude_matrix_from_quaternion, attitude_rows, quaternion_from_attitude_matrix,
     quaternion_rate_components,
 };
+use crate::numerics::isa::{InstructionSet, Kernel, Supported};
 use crate::numerics::lanes::{Real, array};
 use crate::numerics::rk4::{FnField, VectorField};
 use crate::params::{Ambient, ParamError, VehicleParams};
@@ -376,73 +377,74 @@ impl Plant {
     /// `n = ceil(dt / h_max)` equal substeps, renormalising the quaternion
     /// after each. `dt_s` may be any positive length.
     ///
-    /// On a processor with AVX2 and FMA the substeps run in a copy of the
-    /// same code compiled for that instruction set (`advance_avx2`,
-    /// [`crate::numerics::has_avx2_fma`]): the same bits, 14 % fewer
-    /// instructions over the nominal mission.
-    #[inline(always)]
+    /// An entry of the instruction-set dispatch ([`crate::numerics::isa`]),
+    /// since the plant FMU calls it on its own: the substeps run in the copy
+    /// compiled for [`InstructionSet::preferred`], the same bits on each.
     pub fn advance(&self, state: &PlantState, input: &PlantInput, dt_s: f64, h_max_s: f64) -> PlantState {
-        let held = self.hold(input);
-        let x = &state.vector.data.0[0];
-        #[cfg(target_arch = "x86_64")]
-        if crate::numerics::has_avx2_fma() {
-            return PlantState {
-                vector: SVector::from(advance_on_avx2(&self.coefficients, x, &held, dt_s, h_max_s)),
-            };
-        }
-        PlantState {
-            vector: SVector::from(self.advance_baseline(x, &held, dt_s, h_max_s)),
-        }
-    }
-
-    /// [`Plant::advance`] for the target's baseline, with one out-of-line
-    /// derivative per RK4 stage.
-    #[inline(never)]
-    fn advance_baseline(&self, x: &[f64; STATE_DIM], held: &HeldInput, dt_s: f64, h_max_s: f64) -> [f64; STATE_DIM] {
-        advance_with(
-            x,
+        InstructionSet::preferred().run(Advance {
+            plant: self,
+            state,
+            input,
             dt_s,
             h_max_s,
-            &FnField(|v: &[f64; STATE_DIM]| self.derivative_of(v, held)),
-        )
+        })
+    }
+
+    /// [`Plant::advance`] compiled for the instruction set of its caller, a
+    /// kernel of [`crate::numerics::isa`] (the closed loop's): no dispatch.
+    #[inline(always)]
+    pub(crate) fn advance_in(
+        &self,
+        isa: Supported,
+        state: &PlantState,
+        input: &PlantInput,
+        dt_s: f64,
+        h_max_s: f64,
+    ) -> PlantState {
+        let held = self.hold(input);
+        let x = &state.vector.data.0[0];
+        let next = if isa.get() == InstructionSet::Baseline {
+            // One out-of-line derivative per RK4 stage, as `derivative_of`
+            // says; the wider copies inline it into each stage instead.
+            advance_with(
+                x,
+                dt_s,
+                h_max_s,
+                &FnField(|v: &[f64; STATE_DIM]| self.derivative_of(v, &held)),
+            )
+        } else {
+            advance_with(
+                x,
+                dt_s,
+                h_max_s,
+                &HeldDerivative {
+                    coefficients: &self.coefficients,
+                    input: &held,
+                },
+            )
+        };
+        PlantState {
+            vector: SVector::from(next),
+        }
     }
 }
 
-/// [`advance_avx2`] after the check that the processor has AVX2 and FMA.
-#[cfg(target_arch = "x86_64")]
-#[allow(unsafe_code)] // calling a `target_feature` function, as the ensemble's dispatch does
-#[inline(always)]
-fn advance_on_avx2(
-    k: &DerivativeCoefficients,
-    x: &[f64; STATE_DIM],
-    held: &HeldInput,
+/// The kernel of [`Plant::advance`].
+struct Advance<'a> {
+    plant: &'a Plant,
+    state: &'a PlantState,
+    input: &'a PlantInput,
     dt_s: f64,
     h_max_s: f64,
-) -> [f64; STATE_DIM] {
-    // SAFETY: the only caller, `Plant::advance`, checked both features.
-    unsafe { advance_avx2(k, x, held, dt_s, h_max_s) }
 }
 
-/// [`advance_with`] of one vehicle compiled for AVX2 and FMA, the derivative
-/// inlined into each RK4 stage ([`HeldDerivative`]).
-#[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx2,fma")]
-fn advance_avx2(
-    k: &DerivativeCoefficients,
-    x: &[f64; STATE_DIM],
-    held: &HeldInput,
-    dt_s: f64,
-    h_max_s: f64,
-) -> [f64; STATE_DIM] {
-    advance_with(
-        x,
-        dt_s,
-        h_max_s,
-        &HeldDerivative {
-            coefficients: k,
-            input: held,
-        },
-    )
+impl Kernel for Advance<'_> {
+    type Output = PlantState;
+    #[inline(always)]
+    fn run(self, isa: Supported) -> PlantState {
+        self.plant
+            .advance_in(isa, self.state, self.input, self.dt_s, self.h_max_s)
+    }
 }
 
 /// The state derivative of (4), (10), (13), (17) with (20)-(21) solved as the
@@ -515,7 +517,8 @@ pub fn derivative_with<R: Real>(k: &DerivativeCoefficients<R>, x: &[R; STATE_DIM
 }
 
 /// The derivative under a held input, as RK4 evaluates it: [`derivative_with`]
-/// always inlined (the lane kernel's path).
+/// always inlined (the path of the lane kernels and of the wider copies of
+/// [`Plant::advance`]).
 pub struct HeldDerivative<'a, R> {
     /// The vehicles' constants.
     pub coefficients: &'a DerivativeCoefficients<R>,
@@ -724,10 +727,10 @@ mod tests {
     }
 
     #[test]
-    fn the_avx2_copy_of_advance_gives_the_baseline_bits() {
-        // Plant::advance runs the AVX2+FMA copy when the processor has it;
-        // the baseline path (derivative_of out of line) must give the same
-        // bits: no fused multiply-add, no reordering.
+    fn every_copy_of_advance_gives_the_baseline_bits() {
+        // Plant::advance runs the copy of the preferred instruction set;
+        // the baseline path (derivative_of out of line) and every other copy
+        // must give the same bits: no fused multiply-add, no reordering.
         let plant = plant();
         let input = PlantInput {
             rotor_speed_cmd_rad_s: Vector6::new(700.0, 930.0, 690.0, -5.0, 705.0, 695.0),
@@ -745,10 +748,19 @@ mod tests {
         let dispatched = plant.advance(&tumbling_state(), &input, 0.0105, 1e-3).vector.data.0[0];
         assert_ne!(baseline, x, "the state moved");
         assert_eq!(dispatched.map(f64::to_bits), baseline.map(f64::to_bits));
-        #[cfg(target_arch = "x86_64")]
-        if crate::numerics::has_avx2_fma() {
-            let avx2 = advance_on_avx2(plant.coefficients(), &x, &held, 0.0105, 1e-3);
-            assert_eq!(avx2.map(f64::to_bits), baseline.map(f64::to_bits));
+        for isa in InstructionSet::supported() {
+            let copy = isa.run(Advance {
+                plant: &plant,
+                state: &tumbling_state(),
+                input: &input,
+                dt_s: 0.0105,
+                h_max_s: 1e-3,
+            });
+            assert_eq!(
+                copy.vector.data.0[0].map(f64::to_bits),
+                baseline.map(f64::to_bits),
+                "{isa:?}"
+            );
         }
     }
 

@@ -12,6 +12,7 @@ use crate::control::{
     Controller, ControllerOutput, HeadingCmd, Measurement, Mission, Reference, SampledController, Timeline,
 };
 use crate::numerics::is_close;
+use crate::numerics::isa::{InstructionSet, Kernel, Supported};
 use crate::params::{Ambient, ControllerParams, ParamError, VehicleParams, check_positive};
 use crate::physics::{Plant, PlantInput, PlantState};
 use nalgebra::Vector3;
@@ -315,31 +316,22 @@ impl ClosedLoop {
     }
 
     /// The segments and samples up to `t_end_s`: [`ClosedLoop::integrate_segments`]
-    /// compiled for AVX2 and FMA when the processor has them (same bits:
-    /// [`crate::numerics::has_avx2_fma`]), so that the sampling and the
-    /// bookkeeping around the plant's and the controller's kernels use that
-    /// instruction set too.
+    /// run through the instruction-set dispatch ([`crate::numerics::isa`]),
+    /// this loop's one entry: the sampling, the bookkeeping, the plant's RK4
+    /// and the controller's sample are all compiled into the copy for
+    /// [`InstructionSet::preferred`] (the same bits on each).
     fn integrate_to(&mut self, t_end_s: f64) -> Result<(), SimError> {
-        #[cfg(target_arch = "x86_64")]
-        if crate::numerics::has_avx2_fma() {
-            #[allow(unsafe_code)] // calling a `target_feature` function, as the ensemble's dispatch does
-            // SAFETY: the processor has both features (checked just above).
-            return unsafe { self.integrate_to_avx2(t_end_s) };
-        }
-        self.integrate_segments(t_end_s)
-    }
-
-    /// [`ClosedLoop::integrate_segments`] compiled for AVX2 and FMA.
-    #[cfg(target_arch = "x86_64")]
-    #[target_feature(enable = "avx2,fma")]
-    fn integrate_to_avx2(&mut self, t_end_s: f64) -> Result<(), SimError> {
-        self.integrate_segments(t_end_s)
+        InstructionSet::preferred().run(Integrate {
+            closed_loop: self,
+            t_end_s,
+        })
     }
 
     /// Integrates segment by segment to `t_end_s`, sampling where due; stops
     /// at the first segment whose end state is not finite, before taking it.
+    /// Compiled for `isa`, the instruction set of its caller.
     #[inline(always)]
-    fn integrate_segments(&mut self, t_end_s: f64) -> Result<(), SimError> {
+    fn integrate_segments(&mut self, isa: Supported, t_end_s: f64) -> Result<(), SimError> {
         while self.time_s < t_end_s {
             let next = self.controller.next_sample_time_s();
             let segment_end = if self.ends_within_one_segment(t_end_s) {
@@ -354,7 +346,7 @@ impl ClosedLoop {
             };
             let new_state = self
                 .plant
-                .advance(&self.state, &input, segment_end - self.time_s, self.h_s);
+                .advance_in(isa, &self.state, &input, segment_end - self.time_s, self.h_s);
             if !new_state.is_finite() {
                 return Err(SimError::NonFinite { time_s: self.time_s });
             }
@@ -405,6 +397,20 @@ impl ClosedLoop {
             history.samples.push(cl.sample());
         }
         Ok(history)
+    }
+}
+
+/// The kernel of [`ClosedLoop::advance_to`]: its segments and samples.
+struct Integrate<'a> {
+    closed_loop: &'a mut ClosedLoop,
+    t_end_s: f64,
+}
+
+impl Kernel for Integrate<'_> {
+    type Output = Result<(), SimError>;
+    #[inline(always)]
+    fn run(self, isa: Supported) -> Result<(), SimError> {
+        self.closed_loop.integrate_segments(isa, self.t_end_s)
     }
 }
 

@@ -5,7 +5,8 @@ pub mod ensemble;
 pub mod history;
 pub mod thrust_watch;
 
+pub use crate::numerics::isa::InstructionSet;
 pub use closed_loop::{Checkpoint, ClosedLoop, ClosedLoopConfig, SimError};
-pub use ensemble::{Ensemble, EnsembleDynamics, InstructionSet, LANES, VehicleDynamics, VehicleStatus};
+pub use ensemble::{Ensemble, LANES, VehicleStatus};
 pub use history::{History, Sample};
 pub use thrust_watch::{SUSTAINED_SATURATION_S, ThrustVerdict, ThrustWatch};

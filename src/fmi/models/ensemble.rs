@@ -21,13 +21,14 @@ use super::blocks::{
     FliesClosedLoop, MissionLegs, PRESSURE_RANGE_PA, TEMPERATURE_RANGE_K, check_integration_step, check_restored_state,
     check_state, closed_loop_parameters, hover_beyond_force_bound, thrust_saturated_description,
 };
-use hexa_airship_model::control::ControllerOutput;
+use super::ensemble_state::EnsembleDynamics;
 use crate::fmi::core::{
     CoSimulation, DefaultExperiment, Model, Outcome, RealAttrs, StepError, TableBuilder, Variability, VariableTable,
 };
+use hexa_airship_model::control::ControllerOutput;
 use hexa_airship_model::params::Ambient;
 use hexa_airship_model::physics::{PlantState, StaticBalance};
-use hexa_airship_model::sim::{ClosedLoopConfig, Ensemble, EnsembleDynamics, ThrustVerdict, ThrustWatch, VehicleStatus};
+use hexa_airship_model::sim::{ClosedLoopConfig, Ensemble, ThrustVerdict, ThrustWatch, VehicleStatus};
 use serde::{Deserialize, Serialize};
 
 /// Declared range of `N`, the number of vehicles.
@@ -72,7 +73,7 @@ impl From<EnsembleFmu> for Saved {
     fn from(m: EnsembleFmu) -> Self {
         Self {
             start_time_s: m.running.start_time_s(),
-            dynamics: (m.running.len() == m.ambients.len()).then(|| m.running.dynamics()),
+            dynamics: (m.running.len() == m.ambients.len()).then(|| EnsembleDynamics::of(&m.running)),
             config: m.config,
             legs: m.legs,
             ambients: m.ambients,
@@ -94,7 +95,7 @@ impl TryFrom<Saved> for EnsembleFmu {
         let mut running =
             Ensemble::new_at(&saved.config, &saved.ambients, saved.start_time_s).map_err(|e| e.to_string())?;
         if let Some(dynamics) = &saved.dynamics {
-            running.adopt(dynamics)?;
+            dynamics.restore_into(&mut running)?;
         }
         let mut thrust = saved.thrust;
         // No dynamics (N changed in Configuration Mode): the watches of the old N go.
@@ -367,7 +368,7 @@ impl Model for EnsembleFmu {
     fn revalidate(&mut self) -> Result<(), String> {
         self.legs = MissionLegs::parse(&self.legs.text)?;
         let mut fresh = self.rebuild()?;
-        fresh.adopt(&self.running.dynamics())?;
+        EnsembleDynamics::of(&self.running).restore_into(&mut fresh)?;
         let omega_max = self.config.vehicle.omega_max_rad_s;
         for i in 0..fresh.len() {
             check_restored_state(&fresh.state(i), &self.config.vehicle).map_err(|e| format!("vehicle {i}: {e}"))?;
@@ -401,7 +402,7 @@ impl Model for EnsembleFmu {
     fn apply_tunables(&mut self) -> Result<(), String> {
         // New ambients: the ensemble rebuilt at them, every vehicle where it was.
         let mut fresh = self.rebuild()?;
-        fresh.adopt(&self.running.dynamics())?;
+        EnsembleDynamics::of(&self.running).restore_into(&mut fresh)?;
         self.running = fresh;
         Ok(())
     }
@@ -444,7 +445,7 @@ impl CoSimulation for EnsembleFmu {
     }
 
     fn do_step(&mut self, t_s: f64, dt_s: f64) -> Result<Outcome, StepError> {
-        let before = self.running.dynamics();
+        let before = EnsembleDynamics::of(&self.running);
         self.running
             .advance_to(t_s + dt_s)
             .map_err(|e| StepError::Failed(e.to_string()))?;
@@ -461,7 +462,7 @@ impl CoSimulation for EnsembleFmu {
                 }
                 VehicleStatus::Flying => {
                     if let Err(why) = check_state(&self.running.state(i)) {
-                        self.running.stop_vehicle(i, kept, t_s);
+                        kept.stop_into(&mut self.running, i, t_s);
                         stopped.push(format!("vehicle {i}: {why}; it keeps its state of t = {t_s} s"));
                     } else if let Some(why) = self.watch_thrust(i) {
                         stopped.push(format!("vehicle {i}: {why}"));

@@ -8,6 +8,7 @@ mod closed_loop;
 pub mod connections;
 mod controller;
 mod ensemble;
+mod ensemble_state;
 mod pass_through;
 mod plant;
 pub mod registry;

@@ -1,0 +1,164 @@
+//! The lane kernel: a chunk of lane groups flown from one clock to an end
+//! time, segment by segment with RK4 under the held commands and a
+//! controller sample where due: `ClosedLoop::integrate_to` for [`LANES`]
+//! vehicles at once. One entry of the instruction-set dispatch
+//! ([`crate::numerics::isa`]); the AVX2 copy flies each group in the packed
+//! `AvxLanes`, converted from and back to the stored lanes bit for bit.
+
+use super::lane_group::{KernelLanes, LaneGroup};
+use crate::control::{Controller, MeasurementOf, Reference, SampleGrid, Timeline};
+use crate::frames::attitude_rows;
+use crate::numerics::is_close;
+use crate::numerics::isa::{InstructionSet, Kernel, Supported};
+#[cfg(target_arch = "x86_64")]
+use crate::numerics::lanes::avx::AvxLanes;
+use crate::physics::HeldInput;
+use crate::physics::plant::{HeldDerivative, advance_with};
+
+/// What every vehicle shares and what does not change while advancing.
+#[derive(Debug, Clone)]
+pub(super) struct Shared {
+    pub(super) controller: Controller,
+    pub(super) timeline: Timeline,
+    pub(super) h_s: f64,
+    pub(super) start_time_s: f64,
+}
+
+/// The shared clock: time, sample grid, the reference of the held sample.
+#[derive(Debug, Clone, Copy)]
+pub(super) struct Clock {
+    pub(super) time_s: f64,
+    pub(super) grid: SampleGrid,
+    pub(super) reference: Reference,
+}
+
+/// Advances `groups` from `start` to `t_end_s` in the copy of the kernel
+/// compiled for `isa` (the baseline's if the processor lacks it); returns
+/// the clock at the end.
+pub(super) fn run_chunk(
+    isa: InstructionSet,
+    groups: &mut [LaneGroup],
+    shared: &Shared,
+    start: Clock,
+    t_end_s: f64,
+) -> Clock {
+    isa.run(Chunk {
+        groups,
+        shared,
+        start,
+        t_end_s,
+    })
+}
+
+/// The kernel of [`run_chunk`].
+struct Chunk<'a> {
+    groups: &'a mut [LaneGroup],
+    shared: &'a Shared,
+    start: Clock,
+    t_end_s: f64,
+}
+
+impl Kernel for Chunk<'_> {
+    type Output = Clock;
+    #[inline(always)]
+    fn run(self, isa: Supported) -> Clock {
+        let Chunk {
+            groups,
+            shared,
+            start,
+            t_end_s,
+        } = self;
+        #[cfg(target_arch = "x86_64")]
+        if isa.get() == InstructionSet::Avx2 {
+            return integrate_chunk_packed(groups, shared, start, t_end_s, isa);
+        }
+        let _baseline_or_avx512 = isa;
+        integrate_chunk(groups, shared, start, t_end_s)
+    }
+}
+
+/// The AVX2 kernel's loop: each group converted to the packed [`AvxLanes`]
+/// (every operation one AVX instruction per four lanes, see its
+/// documentation), flown, and converted back, bit for bit. `isa` is the
+/// proof that the processor has AVX2, which values of [`AvxLanes`] need.
+#[cfg(target_arch = "x86_64")]
+#[inline(always)]
+fn integrate_chunk_packed(
+    groups: &mut [LaneGroup],
+    shared: &Shared,
+    start: Clock,
+    t_end_s: f64,
+    isa: Supported,
+) -> Clock {
+    debug_assert_eq!(isa.get(), InstructionSet::Avx2);
+    let mut clock = start;
+    for group in groups {
+        clock = start;
+        let mut packed: LaneGroup<AvxLanes> = group.convert();
+        integrate_group(&mut packed, shared, &mut clock, t_end_s);
+        *group = packed.convert();
+    }
+    clock
+}
+
+/// Each group from `start` to `t_end_s`; all of them end on the same clock.
+#[inline(always)]
+fn integrate_chunk(groups: &mut [LaneGroup], shared: &Shared, start: Clock, t_end_s: f64) -> Clock {
+    let mut clock = start;
+    for group in groups {
+        clock = start;
+        integrate_group(group, shared, &mut clock, t_end_s);
+    }
+    clock
+}
+
+/// `ClosedLoop::integrate_to` for a lane group: segments between samples,
+/// each advanced with RK4 under the held commands, then the sample if due.
+#[inline(always)]
+fn integrate_group<T: KernelLanes>(group: &mut LaneGroup<T>, shared: &Shared, clock: &mut Clock, t_end_s: f64) {
+    let no_disturbance = [T::splat(0.0); 3];
+    while clock.time_s < t_end_s {
+        let next = clock.grid.next_sample_time_s();
+        let segment_end = if next < t_end_s && !is_close(next, t_end_s) {
+            next
+        } else {
+            t_end_s
+        };
+        let held = HeldInput::new(
+            &group.coefficients,
+            &group.held.rotor_speed_cmd_rad_s,
+            &no_disturbance,
+            &no_disturbance,
+        );
+        let derivative = HeldDerivative {
+            coefficients: &group.coefficients,
+            input: &held,
+        };
+        let new_state = advance_with(&group.state, segment_end - clock.time_s, shared.h_s, &derivative);
+        group.accept(&new_state, clock.time_s);
+        clock.time_s = segment_end;
+        sample_if_due(group, shared, clock);
+    }
+}
+
+/// `ClosedLoop::sample_if_due` for a lane group.
+#[inline(always)]
+pub(super) fn sample_if_due<T: KernelLanes>(group: &mut LaneGroup<T>, shared: &Shared, clock: &mut Clock) {
+    if clock.grid.is_due(clock.time_s) {
+        let t_k = clock.grid.next_sample_time_s();
+        let reference = shared.timeline.reference(t_k - shared.start_time_s);
+        let x = &group.state;
+        let y = MeasurementOf {
+            position_m: [x[0], x[1], x[2]],
+            velocity_m_s: [x[3], x[4], x[5]],
+            attitude_rows: attitude_rows(&[x[6], x[7], x[8], x[9]]),
+            body_rate_rad_s: [x[10], x[11], x[12]],
+        };
+        let output = shared
+            .controller
+            .evaluate_with(&reference, &y, &group.previous_cmd_rad_s);
+        group.commit(&output);
+        clock.grid.commit();
+        clock.reference = reference;
+    }
+}
