@@ -109,15 +109,9 @@ pub fn quaternion_from_attitude_matrix(d: &Matrix3<f64>) -> UnitQuaternion<f64> 
 
 /// Quaternion kinematics: `dq/dt = 1/2 q (0, Omega)` for the body-to-ground
 /// quaternion and the body rate `Omega` (rad/s) in `S_B`; equivalent to
-/// `dD/dt = -[Omega x] D` of (10).
-pub fn quaternion_rate(q: &Quaternion<f64>, body_rate: &Vector3<f64>) -> Quaternion<f64> {
-    let [x, y, z, w] = quaternion_rate_components(&[q.i, q.j, q.k, q.w], &[body_rate.x, body_rate.y, body_rate.z]);
-    Quaternion::new(w, x, y, z)
-}
-
-/// [`quaternion_rate`] on components `q = (q_x, q_y, q_z, q_w)`, returning
-/// `dq/dt` in the same order: the Hamilton product `q (Omega / 2, 0)` written
-/// out.
+/// `dD/dt = -[Omega x] D` of (10). On components `q = (q_x, q_y, q_z, q_w)`,
+/// returning `dq/dt` in the same order: the Hamilton product `q (Omega / 2, 0)`
+/// written out.
 #[inline(always)]
 pub fn quaternion_rate_components<R: Real>(q: &[R; 4], body_rate: &[R; 3]) -> [R; 4] {
     // Halving the rate first is exact (a power of two), one product instead of four.
@@ -172,6 +166,12 @@ mod tests {
         }
     }
 
+    /// [`quaternion_rate_components`] of a nalgebra quaternion.
+    fn rate(q: &Quaternion<f64>, body_rate: &Vector3<f64>) -> Quaternion<f64> {
+        let [x, y, z, w] = quaternion_rate_components(&[q.i, q.j, q.k, q.w], &[body_rate.x, body_rate.y, body_rate.z]);
+        Quaternion::new(w, x, y, z)
+    }
+
     #[test]
     fn quaternion_rate_matches_attitude_kinematics() {
         // dD/dt = -[Omega x] D, checked by a central difference of D(q(t)).
@@ -183,7 +183,7 @@ mod tests {
         .to_matrix();
         let q = *quaternion_from_attitude_matrix(&d0).quaternion();
         let omega = Vector3::new(0.3, -0.5, 0.8);
-        let qdot = quaternion_rate(&q, &omega);
+        let qdot = rate(&q, &omega);
         let h = 1e-6;
         let dp = attitude_matrix_from_quaternion(&(q + qdot * h));
         let dm = attitude_matrix_from_quaternion(&(q - qdot * h));
@@ -222,7 +222,7 @@ mod tests {
         let q = Quaternion::new(0.8, -0.3, 0.4, 0.33);
         let omega = Vector3::new(0.25, -1.5, 0.7);
         let product = q * Quaternion::from_imag(omega) * 0.5;
-        assert_eq!(quaternion_rate(&q, &omega), product);
+        assert_eq!(rate(&q, &omega), product);
     }
 
     #[test]

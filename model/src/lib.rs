@@ -11,14 +11,20 @@
 //! - [`control`]: position and attitude laws, allocation, mission reference,
 //!   the sampled controller.
 //! - [`sim`]: the closed-loop simulation, and the ensemble of N vehicles in SIMD lanes.
-//! - [`numerics`]: RK4, SIMD lanes and the one rule for comparing instants.
+//! - [`numerics`]: RK4, SIMD lanes, the one rule for comparing instants, and
+//!   the instruction-set dispatch of the hot paths ([`numerics::isa`]).
 //! - [`params`]: Table 1 and Table 2 parameter sets, validated.
 //! - [`frames`]: attitude conventions (1-2-3 Euler angles, quaternion).
 #![warn(missing_docs)]
-// Unsafe code is allowed only where an item says why: the instruction-set
-// dispatch (calling `target_feature` functions), the AVX lane type and the
-// ensemble's scoped threads.
+// Unsafe code is allowed only where an item says why, in three places: the
+// instruction-set dispatch (`numerics::isa`: calling its `target_feature`
+// copies), the AVX lane type (`numerics::lanes::avx`: the intrinsics and the
+// conversion from and to `Lanes`) and the ensemble's threads
+// (`sim::ensemble::threads`: threads that borrow, joined before the borrows end).
+// Every unsafe block says why it is sound (`// SAFETY:`), every unsafe
+// function what its caller must ensure (`# Safety`).
 #![deny(unsafe_code)]
+#![deny(clippy::undocumented_unsafe_blocks, clippy::missing_safety_doc)]
 
 pub mod control;
 pub mod frames;

@@ -127,15 +127,6 @@ impl<R: Real> AttitudeCommandOf<R> {
     }
 }
 
-/// Attitude command from the force command `Fbar_G` (N, `S_G`, with
-/// `Fbar_G_3 > 0`) and the heading command `psibar` (rad), (39)-(42):
-/// `nbar = Fbar_G / |Fbar_G|`, `thetabar = asin(nbar_1)`,
-/// `phibar = atan2(-nbar_2, nbar_3)`. Returns `(Fbar_c, Dbar angles)`.
-pub fn attitude_command(force_cmd_g_n: &Vector3<f64>, heading_cmd_rad: f64) -> (f64, Euler123) {
-    let cmd = AttitudeCommand::new(force_cmd_g_n, heading_cmd_rad);
-    (cmd.force_magnitude_n, cmd.angles)
-}
-
 /// The attitude controller's data: design inertia, lift, CB offset, gains, bound.
 #[derive(Debug, Clone, Copy, serde::Serialize, serde::Deserialize)]
 pub struct AttitudeLaw {
@@ -178,24 +169,8 @@ impl AttitudeLaw {
     /// `-d F_b [e3 x] D e3 + Omega x J Omega + J_r (Omega x e3) sum (-1)^i wbar_i
     ///  - J K3 eps - J K4 Omega`, with `eps` the 1-2-3 angles of `D Dbar^T`
     /// and `signed_rotor_cmd_rad_s = sum (-1)^i wbar_i` of the previous commands.
-    pub fn unsaturated_torque_n_m(
-        &self,
-        attitude: &Matrix3<f64>,
-        attitude_cmd: &Matrix3<f64>,
-        body_rate_rad_s: &Vector3<f64>,
-        signed_rotor_cmd_rad_s: f64,
-    ) -> Vector3<f64> {
-        Vector3::from(self.unsaturated_torque_of(
-            &rows_of(attitude),
-            &rows_of(attitude_cmd),
-            &[body_rate_rad_s.x, body_rate_rad_s.y, body_rate_rad_s.z],
-            signed_rotor_cmd_rad_s,
-        ))
-    }
-
-    /// [`AttitudeLaw::unsaturated_torque_n_m`] on rows and arrays, for one
-    /// vehicle or one per lane ([`Real`]); the cross products with `e3` and
-    /// the diagonal `J`, `K3`, `K4` written out.
+    /// `D` and `Dbar` as rows, for one vehicle or one per lane ([`Real`]);
+    /// the cross products with `e3` and the diagonal `J`, `K3`, `K4` written out.
     #[inline(always)]
     pub fn unsaturated_torque_of<R: Real>(
         &self,
@@ -226,23 +201,8 @@ impl AttitudeLaw {
         ]
     }
 
-    /// Torque command `Tbar_c = sigma_[-T_max, T_max](gamma_a)` (37), N m in `S_B`.
-    pub fn torque_command_n_m(
-        &self,
-        attitude: &Matrix3<f64>,
-        attitude_cmd: &Matrix3<f64>,
-        body_rate_rad_s: &Vector3<f64>,
-        signed_rotor_cmd_rad_s: f64,
-    ) -> Vector3<f64> {
-        Vector3::from(self.torque_command_of(
-            &rows_of(attitude),
-            &rows_of(attitude_cmd),
-            &[body_rate_rad_s.x, body_rate_rad_s.y, body_rate_rad_s.z],
-            signed_rotor_cmd_rad_s,
-        ))
-    }
-
-    /// [`AttitudeLaw::torque_command_n_m`] on rows and arrays.
+    /// Torque command `Tbar_c = sigma_[-T_max, T_max](gamma_a)` (37), N m in
+    /// `S_B`, on rows and arrays, for one vehicle or one per lane ([`Real`]).
     #[inline(always)]
     pub fn torque_command_of<R: Real>(
         &self,
@@ -280,7 +240,11 @@ mod tests {
     #[test]
     fn attitude_command_tilts_the_thrust_onto_the_force_command() {
         let f = Vector3::new(3.0, -2.0, 38.0);
-        let (mag, cmd) = attitude_command(&f, 0.6);
+        let AttitudeCommand {
+            force_magnitude_n: mag,
+            angles: cmd,
+            ..
+        } = AttitudeCommand::new(&f, 0.6);
         assert!((mag - f.norm()).abs() < 1e-12);
         // Third row of (39): Dbar^T e3 = nbar.
         let thrust_dir = cmd.to_matrix().transpose() * e3();
@@ -339,6 +303,22 @@ mod tests {
         );
     }
 
+    /// `gamma_a` of (38) for matrices and vectors: [`AttitudeLaw::unsaturated_torque_of`].
+    fn gamma_a(
+        law: &AttitudeLaw,
+        d: &Matrix3<f64>,
+        d_cmd: &Matrix3<f64>,
+        om: &Vector3<f64>,
+        signed_rotor_cmd_rad_s: f64,
+    ) -> Vector3<f64> {
+        Vector3::from(law.unsaturated_torque_of(
+            &rows_of(d),
+            &rows_of(d_cmd),
+            &[om.x, om.y, om.z],
+            signed_rotor_cmd_rad_s,
+        ))
+    }
+
     fn law() -> AttitudeLaw {
         AttitudeLaw {
             inertia_kg_m2: [2.0633, 2.0651, 1.9556],
@@ -348,6 +328,44 @@ mod tests {
             k3: [20.0, 50.0, 1.0],
             k4: [10.0, 20.0, 1.0],
             torque_max_n_m: [16.3, 14.1, 0.58],
+        }
+    }
+
+    #[test]
+    fn the_torque_command_37_is_gamma_a_saturated_per_axis() {
+        let law = law();
+        let level = rows_of(&Matrix3::identity());
+        // Small errors: the command is gamma_a itself.
+        let rolled = rows_of(
+            &Euler123 {
+                phi: 0.01,
+                theta: -0.005,
+                psi: 0.02,
+            }
+            .to_matrix(),
+        );
+        let om = [0.01, -0.02, 0.005];
+        let gamma = law.unsaturated_torque_of(&rolled, &level, &om, 3.0);
+        assert!(
+            gamma.iter().zip(law.torque_max_n_m).all(|(g, t)| g.abs() < t),
+            "{gamma:?}"
+        );
+        assert_eq!(law.torque_command_of(&rolled, &level, &om, 3.0), gamma);
+        // Large errors and rates: each axis at its own bound, with gamma_a's sign.
+        let tumbled = rows_of(
+            &Euler123 {
+                phi: 1.0,
+                theta: -0.8,
+                psi: 1.5,
+            }
+            .to_matrix(),
+        );
+        let om = [3.0, -3.0, 5.0];
+        let gamma = law.unsaturated_torque_of(&tumbled, &level, &om, 0.0);
+        let t = law.torque_command_of(&tumbled, &level, &om, 0.0);
+        for i in 0..3 {
+            assert!(gamma[i].abs() > law.torque_max_n_m[i], "axis {i}: {gamma:?}");
+            assert_eq!(t[i], law.torque_max_n_m[i].copysign(gamma[i]), "axis {i}");
         }
     }
 
@@ -363,8 +381,7 @@ mod tests {
         .to_matrix();
         let signed_sum = 37.0;
         let law = law();
-        let diff =
-            law.unsaturated_torque_n_m(&d, &d, &omega, signed_sum) - law.unsaturated_torque_n_m(&d, &d, &omega, 0.0);
+        let diff = gamma_a(&law, &d, &d, &omega, signed_sum) - gamma_a(&law, &d, &d, &omega, 0.0);
         let expected = Vector3::new(omega.y, -omega.x, 0.0) * (0.001 * signed_sum);
         assert!((diff - expected).norm() < 1e-15, "{diff} vs {expected}");
     }
@@ -374,11 +391,7 @@ mod tests {
         let law = law();
         let level = Matrix3::identity();
         // At the commanded attitude, at rest: no torque.
-        assert!(
-            law.unsaturated_torque_n_m(&level, &level, &Vector3::zeros(), 0.0)
-                .norm()
-                < 1e-15
-        );
+        assert!(gamma_a(&law, &level, &level, &Vector3::zeros(), 0.0).norm() < 1e-15);
         // Rolled by phi with the command level: -d F_b [e3 x] D e3 cancels the
         // restoring torque (9), -J K3 eps drives phi back.
         let phi = 0.01;
@@ -388,15 +401,15 @@ mod tests {
             psi: 0.0,
         }
         .to_matrix();
-        let t = law.unsaturated_torque_n_m(&rolled, &level, &Vector3::zeros(), 0.0);
+        let t = gamma_a(&law, &rolled, &level, &Vector3::zeros(), 0.0);
         let expected_x = 0.85 * 62.6 * phi.sin() - 2.0633 * 20.0 * phi;
         assert!((t.x - expected_x).abs() < 1e-12, "{t}");
         // A body rate: Omega x J Omega - J K4 Omega.
         let omega = Vector3::new(0.0, 0.0, 0.2);
-        let t = law.unsaturated_torque_n_m(&level, &level, &omega, 0.0);
+        let t = gamma_a(&law, &level, &level, &omega, 0.0);
         assert!((t.z + 1.9556 * 1.0 * 0.2).abs() < 1e-12, "{t}");
         let omega = Vector3::new(0.1, 0.2, 0.0);
-        let t = law.unsaturated_torque_n_m(&level, &level, &omega, 0.0);
+        let t = gamma_a(&law, &level, &level, &omega, 0.0);
         let j = Vector3::new(2.0633, 2.0651, 1.9556);
         let gyro = omega.cross(&j.component_mul(&omega));
         let damping = j.component_mul(&Vector3::new(10.0, 20.0, 1.0)).component_mul(&omega);

@@ -155,10 +155,10 @@ impl Controller {
     /// (32)-(35), (39)-(42), (37)-(38), (43)-(44).
     ///
     /// An entry of the instruction-set dispatch ([`crate::numerics::isa`]),
-    /// since the controller FMU calls it on its own: the sample runs in the
+    /// since users of the crate call it on its own: the sample runs in the
     /// copy compiled for [`InstructionSet::preferred`], the same bits on each.
     pub fn evaluate(&self, reference: &Reference, y: &Measurement) -> ControllerOutput {
-        InstructionSet::preferred().run(Evaluate {
+        InstructionSet::run_preferred(Evaluate {
             controller: self,
             reference,
             heading: &HeadingCmd::new(reference.heading_rad),

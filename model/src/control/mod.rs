@@ -8,7 +8,6 @@ pub mod controller;
 pub mod mission;
 pub mod position;
 pub mod sampled;
-pub mod saturation;
 
 pub use attitude::HeadingCmd;
 pub use controller::{Controller, ControllerOutput, ControllerOutputOf, Measurement, MeasurementOf};

@@ -1,7 +1,6 @@
 //! Saturated position law (32)-(35).
 
 use crate::numerics::lanes::{Real, array, splat_array};
-use nalgebra::Vector3;
 
 /// The position controller's data: design mass and lift, gains and force box.
 #[derive(Debug, Clone, Copy, serde::Serialize, serde::Deserialize)]
@@ -25,17 +24,8 @@ pub struct PositionLaw {
 impl PositionLaw {
     /// `gamma_p` of (33): `(m g - V g rho_air) e3 + m K1 (rbar - r) - m K2 v`, N,
     /// component by component (`K1`, `K2` are diagonal).
-    pub fn unsaturated_force_n(
-        &self,
-        reference_m: &Vector3<f64>,
-        position_m: &Vector3<f64>,
-        velocity_m_s: &Vector3<f64>,
-    ) -> Vector3<f64> {
-        Vector3::from(self.unsaturated_force_of(&reference_m.data.0[0], &position_m.data.0[0], &velocity_m_s.data.0[0]))
-    }
-
-    /// [`PositionLaw::unsaturated_force_n`] on arrays, for one vehicle or one
-    /// per lane ([`Real`]); the reference `rbar` (m) is shared.
+    /// On arrays, for one vehicle or one per lane ([`Real`]); the reference
+    /// `rbar` (m) is shared.
     #[inline(always)]
     pub fn unsaturated_force_of<R: Real>(
         &self,
@@ -61,17 +51,8 @@ impl PositionLaw {
         ]
     }
 
-    /// Force command `Fbar_G = sigma_[F_min, F_max](gamma_p)` (32), N in `S_G`.
-    pub fn force_command_n(
-        &self,
-        reference_m: &Vector3<f64>,
-        position_m: &Vector3<f64>,
-        velocity_m_s: &Vector3<f64>,
-    ) -> Vector3<f64> {
-        Vector3::from(self.force_command_of(&reference_m.data.0[0], &position_m.data.0[0], &velocity_m_s.data.0[0]))
-    }
-
-    /// [`PositionLaw::force_command_n`] on arrays, for one vehicle or one per lane.
+    /// Force command `Fbar_G = sigma_[F_min, F_max](gamma_p)` (32), N in `S_G`,
+    /// on arrays, for one vehicle or one per lane.
     #[inline(always)]
     pub fn force_command_of<R: Real>(
         &self,
@@ -87,6 +68,7 @@ impl PositionLaw {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use nalgebra::Vector3;
 
     fn law() -> PositionLaw {
         PositionLaw {
@@ -106,7 +88,7 @@ mod tests {
         let r = Vector3::new(1.0, 2.0, 3.0);
         let p = Vector3::new(0.5, 2.5, 2.0);
         let v = Vector3::new(0.1, -0.2, 0.3);
-        let g = law.unsaturated_force_n(&r, &p, &v);
+        let g = Vector3::from(law.unsaturated_force_of(&r.data.0[0], &p.data.0[0], &v.data.0[0]));
         let expected = Vector3::new(
             10.0 * 0.5 * 0.5 - 10.0 * 2.0 * 0.1,
             10.0 * 0.2 * -0.5 - 10.0 * 1.0 * -0.2,
@@ -114,7 +96,19 @@ mod tests {
         );
         assert!((g - expected).norm() < 1e-12, "{g} vs {expected}");
         // Far away: every component saturates at its own bound (32).
-        let f = law.force_command_n(&Vector3::new(-100.0, 100.0, 100.0), &p, &v);
-        assert_eq!(f, Vector3::new(-5.8, 5.8, 54.6));
+        let f = law.force_command_of(&[-100.0, 100.0, 100.0], &p.data.0[0], &v.data.0[0]);
+        assert_eq!(f, [-5.8, 5.8, 54.6]);
+    }
+
+    #[test]
+    fn the_force_command_is_the_box_34_of_gamma_p() {
+        // Component-wise saturation onto [F_min, F_max]: below, inside, above.
+        let law = law();
+        let (p, v) = ([0.0; 3], [0.0; 3]);
+        let f = law.force_command_of(&[-10.0, 0.3, 100.0], &p, &v);
+        assert_eq!(f, [-5.8, 0.2 * (0.3 - 0.0) * 10.0 - 1.0 * 0.0 * 10.0, 54.6]);
+        // Far below the reference in z: the lower bound F_min[3] = 2.7 N.
+        let f = law.force_command_of(&[0.0, 0.0, -100.0], &p, &v);
+        assert_eq!(f[2], 2.7);
     }
 }

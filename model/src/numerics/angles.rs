@@ -3,8 +3,9 @@
 //! For `x > 0` the angle of `(x, y)` is `atan(y / x)`: the quotient is
 //! rounded once (relative error at most 2^-53) and `atan` damps a relative
 //! error of its argument (`|t atan'(t) / atan(t)| <= 1`), so the result is
-//! within a few ulps of a correctly rounded `atan2`, for about a third of the
-//! instructions of glibc's `atan2` (54 against 139 on this machine, callgrind).
+//! within a few ulps of a correctly rounded `atan2`, in fewer instructions
+//! than glibc's `atan2`, which handles every quadrant and special case
+//! (docs/performance.md has the count).
 //! Every other case (`x <= 0`, signed zeros, NaN) is left to `f64::atan2`.
 
 /// `atan2(y, x)` in rad, through `atan(y / x)` when `x > 0`.

@@ -5,10 +5,12 @@
 //! Each computation that a user of the crate calls and that pays for a
 //! wider instruction set is a [`Kernel`]: the closed loop's integration
 //! ([`crate::sim::ClosedLoop::advance_to`]), the ensemble's chunk of lane
-//! groups ([`crate::sim::Ensemble::advance_to`]), and, because the plant and
-//! the controller FMUs call them directly, [`crate::physics::Plant::advance`]
-//! and [`crate::control::Controller::evaluate`]. [`InstructionSet::run`]
-//! calls the kernel through one function per instruction set, the only
+//! groups ([`crate::sim::Ensemble::advance_to`]), and, because users of the
+//! crate call them on their own (a plant or a controller simulated alone),
+//! [`crate::physics::Plant::advance`] and [`crate::control::Controller::evaluate`].
+//! [`InstructionSet::run`] (and [`InstructionSet::run_preferred`], the same
+//! for the preferred set) calls the kernel through one function per
+//! instruction set, the only
 //! `#[target_feature]` functions of the crate; every function below a kernel
 //! is `#[inline(always)]` (or generic and inlined), so it is compiled into
 //! the copy of its caller with the caller's features and never checks the
@@ -118,6 +120,23 @@ impl InstructionSet {
     }
 }
 
+impl InstructionSet {
+    /// [`InstructionSet::run`] of [`InstructionSet::preferred`], with one
+    /// check of the processor rather than two: the dispatch of the entries
+    /// called once per step (the closed loop, the plant, the controller).
+    #[allow(unsafe_code)] // calling the `target_feature` copy, after the check that allows it
+    #[inline(always)]
+    pub(crate) fn run_preferred<K: Kernel>(kernel: K) -> K::Output {
+        #[cfg(target_arch = "x86_64")]
+        if Self::Avx2.is_supported() {
+            // SAFETY: the processor has AVX2 and FMA (checked just above),
+            // the features `on_avx2` enables.
+            return unsafe { on_avx2(kernel) };
+        }
+        on_baseline(kernel)
+    }
+}
+
 /// An instruction set that this processor has: what a [`Kernel`] is told it
 /// runs with. Made only by [`InstructionSet::run`], after the check, so
 /// holding one proves the check (the AVX2 ensemble kernel relies on it to
@@ -190,6 +209,7 @@ mod tests {
                 assert_eq!(ran, InstructionSet::Baseline);
             }
         }
+        assert_eq!(InstructionSet::run_preferred(WhichCopy), InstructionSet::preferred());
         assert!(InstructionSet::preferred() <= InstructionSet::detected());
         assert!(InstructionSet::supported().contains(&InstructionSet::Baseline));
     }

@@ -230,7 +230,7 @@ impl<const W: usize> Real for Lanes<W> {
 }
 
 /// Eight lanes held as two AVX registers of four `f64`: the number type of the
-/// AVX2 lane kernel ([`crate::sim::ensemble`]).
+/// AVX2 copy of the ensemble's lane kernel ([`crate::sim::ensemble`]).
 ///
 /// # Why a type of its own
 /// [`Lanes`] leaves the packing to LLVM, which does it only in part: the
@@ -256,10 +256,11 @@ impl<const W: usize> Real for Lanes<W> {
 ///
 /// # Safety of the AVX instructions
 /// Every operation executes AVX instructions. The type is private to the
-/// crate and only the AVX2 kernel (`run_chunk_avx2` of
-/// [`crate::sim::ensemble`], entered only after the processor was found to
-/// have AVX2 and FMA) and the tests (after the same check) make values of
-/// it; no other code may.
+/// crate and only the AVX2 copy of the ensemble's kernel (in
+/// `sim/ensemble/kernel.rs`, reached only through
+/// [`crate::numerics::isa::InstructionSet::run`] after the processor was
+/// found to have AVX2 and FMA, which its `Supported` token proves) and the
+/// tests (after the same check) make values of it; no other code may.
 #[cfg(target_arch = "x86_64")]
 #[allow(unsafe_code)] // the AVX intrinsics: see "Safety of the AVX instructions" above
 pub(crate) mod avx {
@@ -404,6 +405,15 @@ mod tests {
 
     fn lanes(shift: usize) -> Lanes<8> {
         Lanes::from_fn(|i| AWKWARD[(i + shift) % 8])
+    }
+
+    #[test]
+    fn saturation_is_equation_35() {
+        // sigma_[lo, hi](x): lo below, hi above, x between (the bounds themselves kept).
+        assert_eq!((-7.0f64).saturate(-5.8, 5.8), -5.8);
+        assert_eq!(7.0f64.saturate(-5.8, 5.8), 5.8);
+        assert_eq!(1.5f64.saturate(-5.8, 5.8), 1.5);
+        assert_eq!((-5.8f64).saturate(-5.8, 5.8), -5.8);
     }
 
     #[test]

@@ -1,5 +1,5 @@
-//! Numerical building blocks shared by the physics, the simulator and the FMI
-//! layer: the fixed-step integrator, the one rule for comparing instants and
+//! Numerical building blocks shared by the physics, the controller and the
+//! simulator: the fixed-step integrator, the one rule for comparing instants and
 //! the controller's `atan2`, the number type of the kernels written once for
 //! one vehicle and for lanes of vehicles, and the instruction-set dispatch
 //! of those kernels.

@@ -378,10 +378,10 @@ impl Plant {
     /// after each. `dt_s` may be any positive length.
     ///
     /// An entry of the instruction-set dispatch ([`crate::numerics::isa`]),
-    /// since the plant FMU calls it on its own: the substeps run in the copy
+    /// since users of the crate call it on its own: the substeps run in the copy
     /// compiled for [`InstructionSet::preferred`], the same bits on each.
     pub fn advance(&self, state: &PlantState, input: &PlantInput, dt_s: f64, h_max_s: f64) -> PlantState {
-        InstructionSet::preferred().run(Advance {
+        InstructionSet::run_preferred(Advance {
             plant: self,
             state,
             input,
@@ -762,6 +762,89 @@ mod tests {
                 "{isa:?}"
             );
         }
+    }
+
+    #[test]
+    fn rotor_commands_are_clamped_and_first_order() {
+        // (4): dw/dt = (k_omega wbar - w) / tau_omega with the command wbar
+        // clamped to [0, wbar_max] by the plant (HeldInput), here with
+        // wbar_max = 906.66 rad/s, k_omega = 1, tau_omega = 0.01 s.
+        let plant = plant();
+        let p = plant.params();
+        assert_eq!((p.omega_max_rad_s, p.k_omega, p.tau_omega_s), (906.66, 1.0, 0.01));
+        let s = PlantState::at_rest(Vector3::zeros(), 0.0, 100.0);
+        let input = PlantInput {
+            rotor_speed_cmd_rad_s: Vector6::new(-50.0, 2000.0, 100.0, 300.0, 0.0, 906.66),
+            disturbance_force_g_n: Vector3::zeros(),
+            disturbance_torque_b_n_m: Vector3::zeros(),
+        };
+        let dw = plant.derivative(&s, &input).rotor_speeds();
+        let expected = [
+            (0.0 - 100.0) / 0.01,
+            (906.66 - 100.0) / 0.01,
+            0.0,
+            200.0 / 0.01,
+            -100.0 / 0.01,
+            (906.66 - 100.0) / 0.01,
+        ];
+        for (i, want) in expected.into_iter().enumerate() {
+            assert!(
+                (dw[i] - want).abs() <= 1e-12 * want.abs(),
+                "rotor {}: {} vs {want}",
+                i + 1,
+                dw[i]
+            );
+        }
+        assert_eq!(dw[5], dw[1], "a command above wbar_max is wbar_max");
+        // The held input is what the ensemble's lanes run too.
+        let held = plant.hold(&input);
+        assert_eq!(held.rotor_target_rad_s, [0.0, 906.66, 100.0, 300.0, 0.0, 906.66]);
+    }
+
+    #[test]
+    fn the_restoring_torque_9_rights_a_tilted_vehicle() {
+        // At rest, rotors stopped: the only torque about B is (9),
+        // T_b = d e3 x (F_b D e3). Read it back from the derivative through
+        // the generalized mass: [a_B; dOmega/dt] solves M [a_B; dOmega/dt] =
+        // [D (forces in (13)); torques in (17)].
+        let plant = plant();
+        let (d_cb, f_b) = (plant.params().cb_above_cm_m, plant.lift_n());
+        let torque_at = |euler: Euler123| {
+            let mut s = PlantState::at_rest(Vector3::zeros(), 0.0, 0.0);
+            let d = euler.to_matrix();
+            s.set_attitude(&quaternion_from_attitude_matrix(&d));
+            let dx = plant.derivative(&s, &PlantInput::uniform(0.0));
+            let a_b = s.attitude_matrix() * dx.velocity();
+            let om_dot = dx.body_rate();
+            let acc = Vector6::new(a_b.x, a_b.y, a_b.z, om_dot.x, om_dot.y, om_dot.z);
+            (plant.generalized_mass() * acc).fixed_rows::<3>(3).into_owned()
+        };
+        let scale = d_cb * f_b;
+        // Rolled by +phi: the torque about x_B is -d F_b sin(phi), back to level.
+        let phi = 0.2;
+        let t = torque_at(Euler123 {
+            phi,
+            theta: 0.0,
+            psi: 0.0,
+        });
+        assert!((t.x + scale * phi.sin()).abs() < 1e-12 * scale, "{t}");
+        assert!(t.y.abs() < 1e-12 * scale && t.z.abs() < 1e-12 * scale, "{t}");
+        // Pitched by +theta: the torque about y_B is -d F_b sin(theta).
+        let theta = -0.1;
+        let t = torque_at(Euler123 {
+            phi: 0.0,
+            theta,
+            psi: 0.0,
+        });
+        assert!((t.y + scale * theta.sin()).abs() < 1e-12 * scale, "{t}");
+        assert!(t.x.abs() < 1e-12 * scale && t.z.abs() < 1e-12 * scale, "{t}");
+        // Level: no torque whatever the heading.
+        let t = torque_at(Euler123 {
+            phi: 0.0,
+            theta: 0.0,
+            psi: 2.0,
+        });
+        assert!(t.norm() < 1e-12 * scale, "{t}");
     }
 
     #[test]

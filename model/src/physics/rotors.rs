@@ -113,31 +113,11 @@ impl<R: Real> HexagonEfforts<R> {
 }
 
 /// Signed sum `sum_i (-1)^i x_i` that enters the rotor angular momentum
-/// `h_r = J_r sum_i (-1)^i w_i e3` and its rate (17).
-pub fn signed_sum(x: &Vector6<f64>) -> f64 {
-    signed_sum_of(&x.data.0[0])
-}
-
-/// [`signed_sum`] of an array: `-x_1 + x_2 - x_3 + x_4 - x_5 + x_6`, left to right
-/// (one vehicle or one per lane).
+/// `h_r = J_r sum_i (-1)^i w_i e3` and its rate (17):
+/// `-x_1 + x_2 - x_3 + x_4 - x_5 + x_6`, left to right (one vehicle or one per lane).
 #[inline(always)]
 pub fn signed_sum_of<R: Real>(x: &[R; ROTOR_COUNT]) -> R {
     -x[0] + x[1] - x[2] + x[3] - x[4] + x[5]
-}
-
-/// Rotor speed derivative (4), rad/s^2: `dw/dt = (-w + k_omega wbar)/tau_omega`,
-/// with the command `wbar` clamped by the plant to `[0, wbar_max]` (rad/s).
-pub fn rotor_acceleration(
-    speed_rad_s: &Vector6<f64>,
-    command_rad_s: &Vector6<f64>,
-    omega_max_rad_s: f64,
-    k_omega: f64,
-    tau_omega_s: f64,
-) -> Vector6<f64> {
-    Vector6::from_fn(|i, _| {
-        let wbar = command_rad_s[i].clamp(0.0, omega_max_rad_s);
-        (k_omega * wbar - speed_rad_s[i]) / tau_omega_s
-    })
 }
 
 /// Rotor thrusts `f_i = k_f w_i^2` (2), N.
@@ -185,23 +165,14 @@ mod tests {
     }
 
     #[test]
-    fn rotor_commands_are_clamped_and_first_order() {
-        let w = Vector6::repeat(100.0);
-        let cmd = Vector6::new(-50.0, 2000.0, 100.0, 300.0, 0.0, 906.66);
-        let dw = rotor_acceleration(&w, &cmd, 906.66, 1.0, 0.01);
-        assert_eq!(dw[0], (0.0 - 100.0) / 0.01);
-        assert_eq!(dw[1], (906.66 - 100.0) / 0.01);
-        assert_eq!(dw[2], 0.0);
-        assert_eq!(dw[3], 200.0 / 0.01);
-        assert_eq!(dw[5], dw[1]);
-    }
-
-    #[test]
     fn signed_sum_follows_the_spin_signs() {
         let x = Vector6::new(1.0, 10.0, 100.0, 1000.0, 10_000.0, 100_000.0);
-        assert_eq!(signed_sum(&x), -1.0 + 10.0 - 100.0 + 1000.0 - 10_000.0 + 100_000.0);
+        assert_eq!(
+            signed_sum_of(&x.data.0[0]),
+            -1.0 + 10.0 - 100.0 + 1000.0 - 10_000.0 + 100_000.0
+        );
         let by_sign: f64 = x.iter().zip(SPIN_SIGN).map(|(xi, s)| s * xi).sum();
-        assert_eq!(signed_sum(&x), by_sign);
+        assert_eq!(signed_sum_of(&x.data.0[0]), by_sign);
     }
 
     #[test]
@@ -238,7 +209,7 @@ mod tests {
     #[test]
     fn equal_speeds_give_no_yaw_torque_and_no_net_momentum() {
         let w = Vector6::repeat(704.0);
-        assert_eq!(signed_sum(&w), 0.0);
+        assert_eq!(signed_sum_of(&w.data.0[0]), 0.0);
         let efforts = effort_matrix(1.0, 0.024) * thrusts_n(&w, 1.2838e-5);
         assert!(efforts.fixed_rows::<3>(1).norm() < 1e-12);
     }

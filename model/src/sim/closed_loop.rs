@@ -321,7 +321,7 @@ impl ClosedLoop {
     /// and the controller's sample are all compiled into the copy for
     /// [`InstructionSet::preferred`] (the same bits on each).
     fn integrate_to(&mut self, t_end_s: f64) -> Result<(), SimError> {
-        InstructionSet::preferred().run(Integrate {
+        InstructionSet::run_preferred(Integrate {
             closed_loop: self,
             t_end_s,
         })

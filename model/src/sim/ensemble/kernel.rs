@@ -1,6 +1,6 @@
 //! The lane kernel: a chunk of lane groups flown from one clock to an end
 //! time, segment by segment with RK4 under the held commands and a
-//! controller sample where due: `ClosedLoop::integrate_to` for [`LANES`]
+//! controller sample where due: `ClosedLoop::integrate_to` for [`super::LANES`]
 //! vehicles at once. One entry of the instruction-set dispatch
 //! ([`crate::numerics::isa`]); the AVX2 copy flies each group in the packed
 //! `AvxLanes`, converted from and back to the stored lanes bit for bit.
@@ -72,7 +72,10 @@ impl Kernel for Chunk<'_> {
         if isa.get() == InstructionSet::Avx2 {
             return integrate_chunk_packed(groups, shared, start, t_end_s, isa);
         }
-        let _baseline_or_avx512 = isa;
+        // The baseline and AVX-512 copies fly the stored lanes (on other
+        // architectures `isa` is always the baseline).
+        #[cfg(not(target_arch = "x86_64"))]
+        let _ = isa;
         integrate_chunk(groups, shared, start, t_end_s)
     }
 }
