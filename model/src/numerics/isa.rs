@@ -3,18 +3,20 @@
 //!
 //! # One dispatch per entry
 //! Each computation that a user of the crate calls and that pays for a
-//! wider instruction set is a [`Kernel`]: the closed loop's integration
-//! ([`crate::sim::ClosedLoop::advance_to`]), the ensemble's chunk of lane
-//! groups ([`crate::sim::Ensemble::advance_to`]), and, because users of the
-//! crate call them on their own (a plant or a controller simulated alone),
-//! [`crate::physics::Plant::advance`] and [`crate::control::Controller::evaluate`].
-//! [`InstructionSet::run`] (and [`InstructionSet::run_preferred`], the same
-//! for the preferred set) calls the kernel through one function per
-//! instruction set, the only
-//! `#[target_feature]` functions of the crate; every function below a kernel
-//! is `#[inline(always)]` (or generic and inlined), so it is compiled into
-//! the copy of its caller with the caller's features and never checks the
-//! processor again. A kernel does not call another kernel's entry.
+//! wider instruction set is a kernel (the crate's `Kernel` trait): the
+//! closed loop's integration ([`crate::sim::ClosedLoop::advance_to`]), the
+//! ensemble's chunk of lane groups ([`crate::sim::Ensemble::advance_to`]),
+//! and, because users of the crate call them on their own (a plant or a
+//! controller simulated alone), [`crate::physics::Plant::advance`] and
+//! [`crate::control::Controller::evaluate`]. The dispatch (`InstructionSet::run`,
+//! and `run_preferred` for the preferred set) calls the kernel through one
+//! function per instruction set, the only `#[target_feature]` functions of
+//! the crate. The hot code below a kernel is `#[inline(always)]`, so it is
+//! compiled into each copy with that copy's features; what stays out of
+//! line (the baseline's derivative, `std`'s transcendental functions, small
+//! helpers) runs as compiled for the baseline. Nothing below a kernel
+//! checks the processor again: a kernel calls the `_in`/`_at_heading` forms
+//! of the others, never their entries.
 //!
 //! # The same bits on every instruction set
 //! Rust never contracts `a b + c` into a fused multiply-add on its own, and
@@ -118,9 +120,7 @@ impl InstructionSet {
         }
         on_baseline(kernel)
     }
-}
 
-impl InstructionSet {
     /// [`InstructionSet::run`] of [`InstructionSet::preferred`], with one
     /// check of the processor rather than two: the dispatch of the entries
     /// called once per step (the closed loop, the plant, the controller).
@@ -138,7 +138,8 @@ impl InstructionSet {
 }
 
 /// An instruction set that this processor has: what a [`Kernel`] is told it
-/// runs with. Made only by [`InstructionSet::run`], after the check, so
+/// runs with. Made only by the dispatch ([`InstructionSet::run`],
+/// [`InstructionSet::run_preferred`]) after the check, so
 /// holding one proves the check (the AVX2 ensemble kernel relies on it to
 /// make AVX values).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -154,8 +155,9 @@ impl Supported {
 
 /// A computation compiled once per instruction set and run through
 /// [`InstructionSet::run`]. `run` must be `#[inline(always)]`, and so must
-/// everything it calls that is not generic: that is how the code inherits
-/// the features of the copy it is compiled into.
+/// the hot code it calls: code inherits the features of a copy only by
+/// being inlined into it (a function left out of line, generic or not, is
+/// compiled for the baseline).
 pub(crate) trait Kernel {
     /// What the computation returns.
     type Output;

@@ -39,7 +39,7 @@ const MAX_VEHICLES_NAMED: usize = 8;
 pub const VEHICLE_COUNT_START: u64 = 8;
 
 /// The ensemble FMU's data. Its saved form (a private `Saved`) holds the parameters
-/// and the ensemble's [`EnsembleDynamics`]; the ensemble is rebuilt from them.
+/// and the ensemble's dynamics (`ensemble_state::EnsembleDynamics`); the ensemble is rebuilt from them.
 #[derive(Clone, Serialize, Deserialize)]
 #[serde(into = "Saved", try_from = "Saved")]
 pub struct EnsembleFmu {
