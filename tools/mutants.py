@@ -44,21 +44,28 @@ def pytest(*args: str) -> tuple[str, ...]:
 MUTATIONS = [
     Mutation(
         "a diverged vehicle takes its non-finite state",
-        "model/src/sim/ensemble.rs",
+        "model/src/sim/ensemble/lane_group.rs",
         "*old = select(&take, new, old);",
         "*old = *new;",
         (cargo("--test", "ensemble_lanes", "diverg"),),
     ),
     Mutation(
         "a diverged vehicle keeps committing controller samples",
-        "model/src/sim/ensemble.rs",
+        "model/src/sim/ensemble/lane_group.rs",
         "let flying = self.diverged_at_s.map(f64::is_nan);",
         "let flying = [true; LANES];",
         (cargo("--test", "ensemble_lanes", "diverg"),),
     ),
     Mutation(
+        "HeldInput does not clamp the rotor commands to [0, wbar_max]",
+        "model/src/physics/plant.rs",
+        "k.k_omega * cmd[i].clamp_to(zero, k.omega_max_rad_s)",
+        "k.k_omega * cmd[i].clamp_to(zero, k.omega_max_rad_s + k.omega_max_rad_s)",
+        (cargo("-p", "hexa_airship_model", "--lib", "rotor_commands_are_clamped"),),
+    ),
+    Mutation(
         "the lanes of a group take their vehicles in the wrong order",
-        "model/src/sim/ensemble.rs",
+        "model/src/sim/ensemble/mod.rs",
         "let plant = |lane: usize| &chunk[lane.min(chunk.len() - 1)];",
         "let plant = |lane: usize| &chunk[chunk.len() - 1 - lane.min(chunk.len() - 1)];",
         (cargo("--test", "ensemble_lanes", "bit_for_bit"),),
