@@ -168,7 +168,7 @@ rust-fmi-test: fmus mission-bin
 	$(BINDGEN_ENV) $(CARGO) clippy --locked --profile importer $(RUST_FMI) --all-targets -- -D warnings
 	$(BINDGEN_ENV) $(CARGO) test --locked --profile importer $(RUST_FMI) -- --nocapture
 
-## importer-table: the cross-importer table (Markdown) of README.md, on stdout.
+## importer-table: the cross-importer table (Markdown) of docs/importers.md, on stdout.
 importer-table: fmus venv mission-bin
 	tools/ensure-libclang.sh
 	$(BINDGEN_ENV) $(CARGO) build --locked --profile importer $(RUST_FMI)

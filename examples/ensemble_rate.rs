@@ -6,8 +6,8 @@
 //!
 //! flies the nominal mission (150 s unless given) for N vehicles at ambients
 //! over 263-323 K, 70-105 kPa, and prints N, the instruction set, the threads,
-//! the wall time and N / wall time. Also the program `tools/instruction_count.sh`
-//! counts (a short mission, so that callgrind finishes quickly).
+//! the wall time and N / wall time. Under callgrind (a short DURATION_S, so
+//! that it finishes quickly) it gives the ensemble's instruction count.
 
 use hexa_airship_model::params::Ambient;
 use hexa_airship_model::sim::{ClosedLoopConfig, Ensemble, InstructionSet};

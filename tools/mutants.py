@@ -52,8 +52,8 @@ MUTATIONS = [
     Mutation(
         "a diverged vehicle keeps committing controller samples",
         "model/src/sim/ensemble/lane_group.rs",
-        "let flying = self.diverged_at_s.map(f64::is_nan);",
-        "let flying = [true; LANES];",
+        "fn commit(&mut self, output: &ControllerOutputOf<T>) {\n        let flying = self.diverged_at_s.map(f64::is_nan);",
+        "fn commit(&mut self, output: &ControllerOutputOf<T>) {\n        let flying = [true; LANES];",
         (cargo("--test", "ensemble_lanes", "diverg"),),
     ),
     Mutation(
@@ -90,8 +90,8 @@ MUTATIONS = [
     Mutation(
         "declared min/max not checked when a value is set",
         "src/fmi/core/session.rs",
-        "if !attrs.contains(x) {",
-        "if false {",
+        "Kind::Real { attrs, .. } if !attrs.contains(x) => RealRefusal::OutOfRange,",
+        "Kind::Real { attrs, .. } if false && !attrs.contains(x) => RealRefusal::OutOfRange,",
         (
             cargo("--test", "fmi_session", "declared_range"),
             pytest("tests/python/test_bad_input.py", "-k", "declared_range"),
@@ -172,9 +172,9 @@ MUTATIONS = [
     ),
     Mutation(
         "ME/FMI3/SSP: the output q is not renormalised",
-        "src/fmi/models/blocks.rs",
-        "s(m).quaternion().normalize().coords[i]",
-        "s(m).quaternion().coords[i]",
+        "src/fmi/models/attitude_outputs.rs",
+        "let q = state.quaternion().normalize().coords;",
+        "let q = state.quaternion().coords;",
         (cargo("--test", "fmi_model_exchange", "drifted"),),
     ),
     Mutation(
@@ -193,23 +193,23 @@ MUTATIONS = [
     ),
     Mutation(
         "ME/FMI3/SSP: fmi3SetFloat64 writes time",
-        "src/fmi/fmi3/entry.rs",
-        "if vrs.contains(&inst.time_value_reference) {",
+        "src/fmi/fmi3/values.rs",
+        "if vrs.contains(&inst.facts) {",
         "if false {",
         (cargo("--lib", "fmi3::entry"), pytest("tests/importers/test_fmi3.py", "-k", "independent")),
     ),
     Mutation(
         "ME/FMI3/SSP: a discarded FMI 3.0 step does not ask to terminate",
-        "src/fmi/fmi3/entry.rs",
+        "src/fmi/fmi3/co_simulation.rs",
         "terminate_simulation.write(inst.inner.wants_to_terminate());",
         "terminate_simulation.write(false);",
         (pytest("tests/importers/test_fmi3.py", "-k", "divergence"),),
     ),
     Mutation(
         "ME/FMI3/SSP: an FMI 2.0 model-exchange instance leaves initialization for step mode",
-        "src/fmi/fmi2/entry.rs",
-        "                ModelState::EventMode\n            } else {",
-        "                ModelState::StepMode\n            } else {",
+        "src/fmi/export/handle.rs",
+        "            ModelState::EventMode\n        } else {",
+        "            ModelState::StepMode\n        } else {",
         (pytest("tests/importers/test_model_exchange.py", "-k", "cvode_converges and FMI2"),),
     ),
     Mutation(

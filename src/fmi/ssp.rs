@@ -25,7 +25,8 @@ pub const PARAMETER_SET_NAME: &str = "ambient";
 /// The plant's parameters the set holds.
 pub const AMBIENT_PARAMETERS: [&str; 2] = ["T_amb", "p_amb"];
 /// The OSP base step, s: the controller's sample period and the plant's
-/// RK4 step (the loop is stable only below about 9 ms, docs/model.md section 7).
+/// RK4 step (an SSP master delays the commands by one step, and so coupled the
+/// loop fails from 6 ms: docs/importers.md, "Coupling order and the largest step").
 pub const BASE_STEP_S: f64 = 1e-3;
 
 const SSD_NS: &str = "http://ssp-standard.org/SSP1/SystemStructureDescription";

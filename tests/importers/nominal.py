@@ -30,8 +30,9 @@ POSITION = ("r[1]", "r[2]", "r[3]")
 
 def grid_time_s(k: int) -> float:
     """The k-th communication point: the double nearest to k ms (what libcosim's
-    integer nanoseconds give). `k * 0.001` is an ulp off it for some k, which moves
-    the closed-loop FMU's result by 2e-11 m (see README, cross-importer table)."""
+    integer nanoseconds give). `k * 0.001` is an ulp off it for some k; the FMUs
+    compare instants with a tolerance, so either clock flies the same mission
+    (docs/importers.md, "Clocks")."""
     return k / 1000
 
 

@@ -12,7 +12,8 @@ from agreement import TIGHT_M, assert_mission_flown, assert_one_step_delay
 from coupling import Coupling
 from nominal import Trajectory, Version
 
-# The accumulated clock shifts the closed-loop FMU's RK4 segments by ulps: 7.5e-10 m measured.
+# An accumulated clock drifts from the grid by ulps; the FMUs compare instants with a
+# tolerance, so the bound only allows for rounding (docs/importers.md, "Clocks").
 ACCUMULATED_CLOCK_M = 2e-9
 
 

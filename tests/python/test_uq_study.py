@@ -178,7 +178,7 @@ print(" ".join(sorted({f.status for f in flights})))
 
 
 # 1 vehicle: one lane-group chunk on the caller's thread; 80: ten groups, whose
-# 0.01 s steps (100 group steps) are worth two threads (src/sim/ensemble.rs).
+# 0.01 s steps (100 group steps) are worth two threads (model/src/sim/ensemble/threads.rs).
 @pytest.mark.parametrize("vehicles", [1, 80])
 def test_the_ensemble_instance_freed_before_its_stepping_thread_ends_leaves_the_process_alive(vehicles: int) -> None:
     """FMPy's freeInstance unloads the library while the thread that stepped

@@ -4,7 +4,7 @@
 //!
 //! Vectors of fixed length stay structured scalars (`r[1]`, `r[2]`, `r[3]`,
 //! each a `Float64` with the value reference it has in FMI 2.0), not FMI 3.0
-//! arrays; see the README ("Vectors in FMI 3.0") for why. A variable whose
+//! arrays; see docs/user-guide.md ("FMI 3.0") for why. A variable whose
 //! size is a structural parameter (the ensemble's `r[N,3]`) is an FMI 3.0
 //! array: one value reference, `<Dimension valueReference="N's"/>` and, for
 //! more than one column, `<Dimension start="3"/>`; its start value (one)

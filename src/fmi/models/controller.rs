@@ -288,7 +288,7 @@ impl Model for ControllerFmu {
          <li>Allocation (43)-(44): fbar = F^T (F F^T)^-1 [Fbar_c; Tbar_c], wbar_i = sqrt(max(fbar_i, 0)/k_f) clamped to [0, omega_max].</li></ul>\
          <p>An attitude input q with |q| near 0 (a master that starts its connections at 0) is not a rotation: the controller keeps its last good command \
          (the hover command before the first good sample) and returns a warning.</p>\
-         <p>Sample-period limit: the sampled loop is stable only below about 9 ms (above, the rotor-acceleration reaction torque acting through the hold drives a growing yaw oscillation); exchange at 5 ms or less.          The full model is in documentation/model.md.</p>"
+         <p>Sample-period limit: the sampled loop is stable only below about 9 ms (above, the rotor-acceleration reaction torque acting through the hold drives a growing yaw oscillation); that holds for a master that passes the commands on at once (Gauss-Seidel); a master that delays them by one step (libcosim, ecos, a parallel fmucontainer) fails from 6 ms. Exchange at 5 ms or less. The full model is in documentation/model.md.</p>"
     }
 }
 

@@ -1,4 +1,4 @@
-//! The README's "Use it in your tool" example for the Rust `fmi` crate:
+//! The docs/importers.md example for the Rust `fmi` crate:
 //! `HexaAirship.fmu` flown over the 150 s mission at 1 ms, final position printed.
 //! `cargo run --profile importer -p hexa_airship_rust_fmi_importer --example closed_loop`
 

@@ -14,8 +14,8 @@ pub const RECORD_EVERY: usize = 10;
 pub const POSITION: [&str; 3] = ["r[1]", "r[2]", "r[3]"];
 
 /// The k-th communication point: the double nearest to k ms (as libcosim's
-/// integer nanoseconds give it). `k * 0.001` is an ulp off it for some k, which
-/// moves the closed-loop FMU's result by 2e-11 m.
+/// integer nanoseconds give it). `k * 0.001` is an ulp off it for some k; the
+/// FMUs compare instants with a tolerance, so either clock flies the same mission.
 pub fn grid_time_s(k: usize) -> f64 {
     k as f64 / 1000.0
 }

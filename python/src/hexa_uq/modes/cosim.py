@@ -27,8 +27,10 @@ from ..fmu.variables import value_references
 from .ambient import ambient_values, assumed_values
 from .verdicts import altitude_lost, altitude_lost_message, step_failure
 
-# docs/model.md section 7: the sampled loop is stable for exchange periods
-# below about 9 ms (a 10 ms exchange diverges in yaw); 5 ms or less is advised.
+# docs/model.md section 7: coupled in this order (the commands passed on at
+# once), the sampled loop is stable for exchange periods below about 9 ms (a
+# 10 ms exchange diverges in yaw); a master that delays them by one step fails
+# from 6 ms (docs/importers.md). 5 ms or less is advised.
 STABLE_STEP_LIMIT_S = 0.009
 RECOMMENDED_STEP_S = 0.005
 
