@@ -52,7 +52,8 @@ MUTATIONS = [
     Mutation(
         "a diverged vehicle keeps committing controller samples",
         "model/src/sim/ensemble/lane_group.rs",
-        "fn commit(&mut self, output: &ControllerOutputOf<T>) {\n        let flying = self.diverged_at_s.map(f64::is_nan);",
+        "fn commit(&mut self, output: &ControllerOutputOf<T>) {\n"
+        "        let flying = self.diverged_at_s.map(f64::is_nan);",
         "fn commit(&mut self, output: &ControllerOutputOf<T>) {\n        let flying = [true; LANES];",
         (cargo("--test", "ensemble_lanes", "diverg"),),
     ),

@@ -22,6 +22,7 @@
 //! The archives are reproducible: entries in a fixed order, each dated at the
 //! zip epoch (the `zip` crate without its clock), so the same binaries give
 //! the same bytes.
+#![forbid(unsafe_code)]
 
 mod platforms;
 

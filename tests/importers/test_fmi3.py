@@ -83,7 +83,7 @@ def test_unknown_references_wrong_types_counts_and_states_are_refused() -> None:
     assert any("77777" in m for m in fmu.errors())
     fmu.fmu.reset()
     assert status_of(fmu.fmu.getInt32, [fmu.vr["r[1]"]]) == ERROR
-    assert any("r[1]" in m and "Float64, not a Int32" in m for m in fmu.errors())
+    assert any("r[1]" in m and "Float64, not an Int32" in m for m in fmu.errors())
     fmu.fmu.reset()
     assert status_of(fmu.fmu.getFloat64, [fmu.vr["r[1]"]], 2) == ERROR
     assert any("nValues = 2" in m for m in fmu.errors())

@@ -779,21 +779,10 @@ mod tests {
             disturbance_torque_b_n_m: Vector3::zeros(),
         };
         let dw = plant.derivative(&s, &input).rotor_speeds();
-        let expected = [
-            (0.0 - 100.0) / 0.01,
-            (906.66 - 100.0) / 0.01,
-            0.0,
-            200.0 / 0.01,
-            -100.0 / 0.01,
-            (906.66 - 100.0) / 0.01,
-        ];
-        for (i, want) in expected.into_iter().enumerate() {
-            assert!(
-                (dw[i] - want).abs() <= 1e-12 * want.abs(),
-                "rotor {}: {} vs {want}",
-                i + 1,
-                dw[i]
-            );
+        // The clamped targets, then (4) as the derivative evaluates it, to the bit.
+        let targets = [0.0, 906.66, 100.0, 300.0, 0.0, 906.66];
+        for (i, target) in targets.into_iter().enumerate() {
+            assert_eq!(dw[i], (target - 100.0) * (1.0 / 0.01), "rotor {}", i + 1);
         }
         assert_eq!(dw[5], dw[1], "a command above wbar_max is wbar_max");
         // The held input is what the ensemble's lanes run too.

@@ -51,7 +51,7 @@ impl OwnedStates {
         let previous = unsafe { *out };
         if !previous.is_null() {
             if !self.live.remove(&(previous as usize)) {
-                return Err("*FMUstate is neither null nor a live state of this instance");
+                return Err("is neither null nor a live state of this instance");
             }
             // SAFETY: it was in `live`: a Box<StateHandle> of ours.
             drop(unsafe { Box::from_raw(previous as *mut StateHandle) });

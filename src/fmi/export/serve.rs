@@ -39,7 +39,6 @@ pub(crate) unsafe fn serve<V: Version>(
     let Some(instance) = (unsafe { handle::<V>(c) }) else {
         return Status::Error.into();
     };
-    let raw: *mut Handle<V> = instance;
     let outcome = guarded(|| {
         let logger = instance.inner.logger();
         if logger.is_on(Category::Calls) {
@@ -65,21 +64,19 @@ pub(crate) unsafe fn serve<V: Version>(
             };
             return instance.fail(call, &format!("not available to a {kind} instance"));
         }
-        body(instance)
+        body(&mut *instance)
     });
+    // The closure's borrow of the instance ended when `guarded` returned,
+    // unwound or not: the instance is ours again.
     let status = match outcome {
         Ok(status) => status,
-        Err(payload) => {
-            // SAFETY: the closure's borrow of the instance ended with the unwinding.
-            let instance = unsafe { &mut *raw };
-            instance.fail(
-                call,
-                &format!(
-                    "internal error (a panic was caught at the FMI boundary: {})",
-                    panic_message(payload.as_ref())
-                ),
-            )
-        }
+        Err(payload) => instance.fail(
+            call,
+            &format!(
+                "internal error (a panic was caught at the FMI boundary: {})",
+                panic_message(payload.as_ref())
+            ),
+        ),
     };
     status.into()
 }

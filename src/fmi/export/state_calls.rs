@@ -70,7 +70,10 @@ impl StateCalls<'_> {
         // SAFETY: non-null, readable and writable by the caller's contract.
         match unsafe { self.states.store(out, snapshot) } {
             Ok(()) => Status::Ok,
-            Err(why) => self.fail(why),
+            Err(why) => {
+                let message = format!("*{} {why}", self.argument);
+                self.fail(&message)
+            }
         }
     }
 
@@ -173,7 +176,10 @@ impl StateCalls<'_> {
         // SAFETY: non-null, readable and writable by the caller's contract.
         match unsafe { self.states.store(out, snapshot) } {
             Ok(()) => Status::Ok,
-            Err(why) => self.fail(why),
+            Err(why) => {
+                let message = format!("*{} {why}", self.argument);
+                self.fail(&message)
+            }
         }
     }
 }

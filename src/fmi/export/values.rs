@@ -107,14 +107,13 @@ pub(crate) unsafe fn set<V: Version, T: Debug>(
         // SAFETY: arrays of the given lengths by the caller's contract
         // (read only when the trace is on, and only for short calls).
         let shown = (nvr <= TRACED_VALUES && n_values <= TRACED_VALUES)
-            .then(|| unsafe { slice(vrs, nvr).zip(slice(values, n_values)) });
-        format!(
-            "{}({}={nvr}, {}, {} = {shown:?})",
-            call.name(),
-            V::NVR,
-            V::VRS,
-            V::VALUES
-        )
+            .then(|| unsafe { slice(vrs, nvr).zip(slice(values, n_values)) })
+            .flatten();
+        let (name, n, vrs_name, values_name) = (call.name(), V::NVR, V::VRS, V::VALUES);
+        match shown {
+            Some((vrs, values)) => format!("{name}({n}={nvr}, {vrs_name} = {vrs:?}, {values_name} = {values:?})"),
+            None => format!("{name}({n}={nvr}, {vrs_name}, {values_name}: not shown)"),
+        }
     };
     // SAFETY: `values` holds `n_values` readable elements by the caller's contract.
     let to_values = |values, n_values| unsafe { slice(values, n_values) };

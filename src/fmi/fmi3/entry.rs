@@ -291,11 +291,11 @@ mod tests {
         let traces: Vec<_> = messages.iter().filter(|m| m.starts_with("fmi3SetFloat64(")).collect();
         assert_eq!(traces.len(), 2, "{messages:?}");
         assert!(
-            traces[0].contains("values = Some(") && traces[0].contains("1.5"),
+            traces[0].contains(&format!("valueReferences = [{r3}]")) && traces[0].contains("values = [1.5]"),
             "{traces:?}"
         );
         assert!(
-            traces[1].contains("nValueReferences=17") && traces[1].contains("values = None"),
+            traces[1].contains("nValueReferences=17") && traces[1].contains("values: not shown"),
             "{traces:?}"
         );
     }
@@ -313,12 +313,20 @@ mod tests {
             assert_eq!(fmi3GetInt32(c, std::ptr::null(), 0, &mut value, 0), Fmi3Status::Ok);
             assert_eq!(fmi3GetInt32(c, std::ptr::null(), 0, &mut value, 1), Fmi3Status::Error);
             fmi3FreeInstance(c);
+            let c = instantiate("test", &plant_token(), true, false, &seen);
+            let (sizes, values) = (std::ptr::null_mut(), std::ptr::null_mut());
+            assert_eq!(fmi3GetBinary(c, std::ptr::null(), 0, sizes, values, 0), Fmi3Status::Ok);
+            assert_eq!(
+                fmi3GetBinary(c, std::ptr::null(), 0, sizes, values, 1),
+                Fmi3Status::Error
+            );
+            fmi3FreeInstance(c);
         }
+        let messages = seen.lock().unwrap();
+        assert!(messages.iter().any(|m| m.contains("fmi3GetInt32: nValues = 1")));
         assert!(
-            seen.lock()
-                .unwrap()
-                .iter()
-                .any(|m| m.contains("fmi3GetInt32: nValues = 1"))
+            messages.iter().any(|m| m.contains("fmi3GetBinary: nValues = 1")),
+            "{messages:?}"
         );
     }
 }

@@ -7,6 +7,7 @@ use super::state_table::Call;
 use super::types::*;
 use super::version::{Fmi3, Fmi3Instance, check_array_counts};
 use crate::fmi::core::Status;
+use crate::fmi::export::Version;
 use crate::fmi::export::c_abi::slice;
 use crate::fmi::export::serve::serve;
 use crate::fmi::export::values::{
@@ -206,7 +207,7 @@ pub unsafe extern "C" fn fmi3SetString(
 /// Get and set functions of types this FMU has no variables of: a value
 /// reference is refused by name (its actual type), `nvr = 0` is fine.
 macro_rules! no_such_type {
-    ($get:ident, $set:ident, $get_call:ident, $set_call:ident, $ty:ty, $type_name:literal) => {
+    ($get:ident, $set:ident, $get_call:ident, $set_call:ident, $ty:ty, $article:literal, $type_name:literal) => {
         #[doc = concat!("`", stringify!($get), "`: this FMU has no ", $type_name, " variables.")]
         ///
         /// # Safety
@@ -226,7 +227,7 @@ macro_rules! no_such_type {
                     instance,
                     Call::$get_call,
                     a,
-                    concat!("a ", $type_name),
+                    concat!($article, " ", $type_name),
                     $type_name,
                 )
             }
@@ -251,7 +252,7 @@ macro_rules! no_such_type {
                     instance,
                     Call::$set_call,
                     a,
-                    concat!("a ", $type_name),
+                    concat!($article, " ", $type_name),
                     $type_name,
                 )
             }
@@ -259,14 +260,22 @@ macro_rules! no_such_type {
     };
 }
 
-no_such_type!(fmi3GetFloat32, fmi3SetFloat32, GetFloat32, SetFloat32, f32, "Float32");
-no_such_type!(fmi3GetInt8, fmi3SetInt8, GetInt8, SetInt8, i8, "Int8");
-no_such_type!(fmi3GetUInt8, fmi3SetUInt8, GetUInt8, SetUInt8, u8, "UInt8");
-no_such_type!(fmi3GetInt16, fmi3SetInt16, GetInt16, SetInt16, i16, "Int16");
-no_such_type!(fmi3GetUInt16, fmi3SetUInt16, GetUInt16, SetUInt16, u16, "UInt16");
-no_such_type!(fmi3GetInt32, fmi3SetInt32, GetInt32, SetInt32, i32, "Int32");
-no_such_type!(fmi3GetUInt32, fmi3SetUInt32, GetUInt32, SetUInt32, u32, "UInt32");
-no_such_type!(fmi3GetInt64, fmi3SetInt64, GetInt64, SetInt64, i64, "Int64");
+no_such_type!(
+    fmi3GetFloat32,
+    fmi3SetFloat32,
+    GetFloat32,
+    SetFloat32,
+    f32,
+    "a",
+    "Float32"
+);
+no_such_type!(fmi3GetInt8, fmi3SetInt8, GetInt8, SetInt8, i8, "an", "Int8");
+no_such_type!(fmi3GetUInt8, fmi3SetUInt8, GetUInt8, SetUInt8, u8, "a", "UInt8");
+no_such_type!(fmi3GetInt16, fmi3SetInt16, GetInt16, SetInt16, i16, "an", "Int16");
+no_such_type!(fmi3GetUInt16, fmi3SetUInt16, GetUInt16, SetUInt16, u16, "a", "UInt16");
+no_such_type!(fmi3GetInt32, fmi3SetInt32, GetInt32, SetInt32, i32, "an", "Int32");
+no_such_type!(fmi3GetUInt32, fmi3SetUInt32, GetUInt32, SetUInt32, u32, "a", "UInt32");
+no_such_type!(fmi3GetInt64, fmi3SetInt64, GetInt64, SetInt64, i64, "an", "Int64");
 
 /// `fmi3GetUInt64`: the structural parameters (a model without any has no
 /// UInt64 variables).
@@ -320,7 +329,8 @@ pub unsafe extern "C" fn fmi3SetUInt64(
 }
 
 /// The Binary functions: this FMU has no Binary variables (the sizes and
-/// values are neither read nor written).
+/// values are neither read nor written); the counts are checked as for
+/// every other type.
 ///
 /// # Safety
 /// See [`super::entry`]: `value_references` holds `nvr` elements.
@@ -329,9 +339,13 @@ unsafe fn no_binaries(
     call: Call,
     value_references: *const u32,
     nvr: usize,
+    n_values: usize,
 ) -> Fmi3Status {
     let trace = || format!("{}(nValueReferences={nvr})", call.name());
     let body = |inst: &mut Fmi3Instance| {
+        if let Err(status) = Fmi3::check_counts(inst.inner.as_mut(), &inst.facts, call, nvr, n_values, false) {
+            return status;
+        }
         // SAFETY: `nvr` elements by the contract.
         let Some(vrs) = (unsafe { slice(value_references, nvr) }) else {
             return inst.null(call, "valueReferences");
@@ -353,10 +367,10 @@ pub unsafe extern "C" fn fmi3GetBinary(
     nvr: usize,
     _value_sizes: *mut usize,
     _values: *mut Fmi3Binary,
-    _n_values: usize,
+    n_values: usize,
 ) -> Fmi3Status {
     // SAFETY: forwarded contract.
-    unsafe { no_binaries(instance, Call::GetBinary, value_references, nvr) }
+    unsafe { no_binaries(instance, Call::GetBinary, value_references, nvr, n_values) }
 }
 
 /// `fmi3SetBinary`: this FMU has no Binary variables.
@@ -370,8 +384,8 @@ pub unsafe extern "C" fn fmi3SetBinary(
     nvr: usize,
     _value_sizes: *const usize,
     _values: *const Fmi3Binary,
-    _n_values: usize,
+    n_values: usize,
 ) -> Fmi3Status {
     // SAFETY: forwarded contract.
-    unsafe { no_binaries(instance, Call::SetBinary, value_references, nvr) }
+    unsafe { no_binaries(instance, Call::SetBinary, value_references, nvr, n_values) }
 }
