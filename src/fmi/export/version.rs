@@ -95,4 +95,26 @@ pub trait Version: Sized + 'static {
     ) -> Result<(), Status>;
     /// The name and this version's type name of the variable `vr`, for messages.
     fn describe(inner: &dyn Instance, facts: &Self::TableFacts, vr: u32) -> Option<(String, &'static str)>;
+
+    /// The rule both versions share: no more value references than the
+    /// model has variables (its table's, plus `extra` the version adds, such
+    /// as FMI 3.0's `time`), so that a huge count is refused before memory
+    /// is touched.
+    fn check_reference_count(
+        inner: &mut dyn Instance,
+        call: Self::Call,
+        nvr: usize,
+        extra: usize,
+    ) -> Result<(), Status> {
+        let count = inner.value_count() + extra;
+        if nvr > count {
+            return Err(inner.fail(&format!(
+                "{}: {} = {nvr} is more than the {count} variables of {}",
+                call.name(),
+                Self::NVR,
+                inner.identifier()
+            )));
+        }
+        Ok(())
+    }
 }

@@ -11,9 +11,9 @@ use crate::fmi::core::logging::CATEGORIES;
 use crate::fmi::export::c_abi::text;
 use crate::fmi::export::instantiate::{Request, free, instantiate};
 use crate::fmi::export::lifecycle::{categories as category_names, exit_initialization_mode, reset, terminate};
-use crate::fmi::export::panic_guard::{guarded, install_panic_hook};
 use crate::fmi::export::serve::{named, serve};
 use std::ffi::c_char;
+use std::panic::catch_unwind;
 
 /// `fmi2GetTypesPlatform`.
 #[unsafe(no_mangle)]
@@ -46,9 +46,8 @@ pub unsafe extern "C" fn fmi2Instantiate(
     if functions.is_null() {
         return std::ptr::null_mut();
     }
-    // The hook first: a panic while the request is built stays off stderr too.
-    install_panic_hook();
-    let Ok(request) = guarded(|| {
+    // Not `guarded`: a panic before the logger exists has only stderr to tell.
+    let Ok(request) = catch_unwind(|| {
         // SAFETY: non-null, valid for the instance's life by the contract.
         let functions = unsafe { &*functions };
         // SAFETY: null or NUL-terminated by the contract.

@@ -54,15 +54,7 @@ impl Version for Fmi2 {
         _n_values: usize,
         _arrays: bool,
     ) -> Result<(), Status> {
-        let count = inner.value_count();
-        if nvr > count {
-            return Err(inner.fail(&format!(
-                "{}: nvr = {nvr} is more than the {count} variables of {}",
-                call.name(),
-                inner.identifier()
-            )));
-        }
-        Ok(())
+        Self::check_reference_count(inner, call, nvr, 0)
     }
 
     fn describe(inner: &dyn Instance, _: &(), vr: u32) -> Option<(String, &'static str)> {

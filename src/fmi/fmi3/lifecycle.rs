@@ -10,9 +10,9 @@ use crate::fmi::core::{Logger, Status};
 use crate::fmi::export::c_abi::text;
 use crate::fmi::export::instantiate::{Request, free, instantiate};
 use crate::fmi::export::lifecycle::{categories as category_names, exit_initialization_mode, reset, terminate};
-use crate::fmi::export::panic_guard::{guarded, install_panic_hook};
 use crate::fmi::export::serve::{named, serve};
 use std::ffi::c_char;
+use std::panic::{AssertUnwindSafe, catch_unwind};
 use std::sync::Arc;
 use std::sync::atomic::{AtomicBool, Ordering};
 
@@ -41,9 +41,8 @@ struct Arguments {
 /// `environment` for the life of the instance.
 unsafe fn instantiate3(arguments: Arguments, refusal: Option<String>) -> Fmi3InstanceHandle {
     let enabled = Arc::new(AtomicBool::new(arguments.logging_on));
-    // The hook first: a panic while the request is built stays off stderr too.
-    install_panic_hook();
-    let Ok(request) = guarded(|| {
+    // Not `guarded`: a panic before the logger exists has only stderr to tell.
+    let Ok(request) = catch_unwind(AssertUnwindSafe(|| {
         let sink = arguments
             .log_message
             .map(|callback| logger::sink(callback, arguments.environment, Arc::clone(&enabled)));
@@ -56,7 +55,7 @@ unsafe fn instantiate3(arguments: Arguments, refusal: Option<String>) -> Fmi3Ins
             refusal,
             logger: Logger::new(sink),
         }
-    }) else {
+    })) else {
         return std::ptr::null_mut();
     };
     // SAFETY: the token is null or NUL-terminated by the contract.

@@ -69,14 +69,8 @@ impl Version for Fmi3 {
         n_values: usize,
         arrays: bool,
     ) -> Result<(), Status> {
-        let count = inner.value_count() + 1; // and `time`
-        if nvr > count {
-            Err(inner.fail(&format!(
-                "{}: nValueReferences = {nvr} is more than the {count} variables of {}",
-                call.name(),
-                inner.identifier()
-            )))
-        } else if nvr == n_values || (arrays && inner.has_sized_arrays()) {
+        Self::check_reference_count(inner, call, nvr, 1)?; // and `time`
+        if nvr == n_values || (arrays && inner.has_sized_arrays()) {
             Ok(())
         } else {
             Err(inner.fail(&format!(
