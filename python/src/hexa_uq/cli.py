@@ -17,8 +17,12 @@ from .modes.cosim import RECOMMENDED_STEP_S, STABLE_STEP_LIMIT_S
 from .modes.ensemble import CHUNK_MEMORY_BYTES
 from .modes.registry import MODES
 from .samplers.box import P_RANGE_PA, T_RANGE_K, Box
+from .samplers.distributions import signatures
+from .samplers.inputs import ALTITUDE_RANGE_M, AMBIENT_MODELS, BOX, InputSpace
 from .samplers.registry import SAMPLERS, draw
+from .samplers.uncertain import UncertainInput, UncertainInputError, parse_uncertain
 from .study.design import Design, read_samples
+from .study.parameters import check_space
 from .study.ranges import check_box
 from .study.store import PlanMismatch
 from .study.workers import default_workers
@@ -88,6 +92,46 @@ def add_box_options(parser: argparse.ArgumentParser) -> None:
         parser.add_argument(option, nargs=2, type=float, default=default, metavar=("LOW", "HIGH"), help=unit)
 
 
+def uncertain_option(text: str) -> UncertainInput:
+    """--uncertain's argparse type: the parser's reason becomes argparse's message."""
+    try:
+        return parse_uncertain(text)
+    except UncertainInputError as e:
+        raise argparse.ArgumentTypeError(str(e)) from e
+
+
+def add_input_options(parser: argparse.ArgumentParser) -> None:
+    """What is uncertain: --ambient (the ambient model), --altitude-range, --uncertain (repeatable)."""
+    parser.add_argument(
+        "--ambient",
+        choices=AMBIENT_MODELS,
+        default=BOX,
+        help="the ambient model. box: T and p independent uniform on --T-range, --p-range (the paper); "
+        "site-altitude: the site altitude uniform on --altitude-range and T uniform on --T-range, p from the "
+        "barometric formula p0 (1 - L h / T)^(g0 M / (R L)) (the ISA troposphere's, with the sampled T at its "
+        "base: 0 degC at 2000 m gives the paper's 0.7739 atm), so T and p are correlated; nominal: T and p at "
+        "the FMU's 20 degC, 1 atm. An --uncertain T_amb or p_amb replaces the model's own (default %(default)s)",
+    )
+    parser.add_argument(
+        "--altitude-range",
+        nargs=2,
+        type=float,
+        default=ALTITUDE_RANGE_M,
+        metavar=("LOW", "HIGH"),
+        help="m, --ambient site-altitude (default 0 2000)",
+    )
+    parser.add_argument(
+        "--uncertain",
+        action="append",
+        type=uncertain_option,
+        default=[],
+        metavar="NAME=DIST(ARGS)",
+        help="draw the FMU parameter NAME (causality parameter, fixed or tunable; e.g. m_t, V, J[3], T_amb) "
+        "from DIST, in the FMU's unit; repeatable, each one more dimension of the sampler. Distributions and "
+        f"their scipy.stats mapping: {signatures()}. E.g. m_t=normal(9.392,0.05), V=triangular(5.2,5.3,5.4)",
+    )
+
+
 def parser() -> argparse.ArgumentParser:
     top = argparse.ArgumentParser(prog="hexa-uq", description=__doc__)
     commands = top.add_subparsers(dest="command", required=True)
@@ -104,6 +148,7 @@ def parser() -> argparse.ArgumentParser:
         "--sampler", choices=list(SAMPLERS), default="mc", help="plain Monte Carlo, Latin hypercube, Sobol'"
     )
     add_box_options(mc)
+    add_input_options(mc)
     mc.add_argument(
         "--samples", type=Path, default=None, help="fly exactly the rows of this CSV (columns T_amb in K, p_amb in Pa)"
     )
@@ -114,14 +159,20 @@ def parser() -> argparse.ArgumentParser:
     )
     add_flight_options(sensitivity)
     add_cluster_options(sensitivity)
-    sensitivity.add_argument("--base", type=int, default=64, help="base samples N (runs: N (2 + 2)), default 64")
+    sensitivity.add_argument(
+        "--base",
+        type=int,
+        default=64,
+        help="base samples N (runs: N (d + 2), d the number of uncertain inputs: 4 N for T and p), default 64",
+    )
     add_seed_option(sensitivity)
     add_box_options(sensitivity)
+    add_input_options(sensitivity)
 
     convergence = commands.add_parser(
         "convergence",
         help="95 %% band widths against the number of samples (up to 10^4) and Sobol' indices from a "
-        "Saltelli design of 4 N runs; default --mode ensemble",
+        "Saltelli design of N (d + 2) runs; default --mode ensemble",
     )
     add_flight_options(convergence)
     add_cluster_options(convergence, resumable=False)
@@ -130,6 +181,7 @@ def parser() -> argparse.ArgumentParser:
     convergence.add_argument("--base", type=int, default=2048, help="Saltelli base N, a power of 2 (default 2048)")
     add_seed_option(convergence)
     add_box_options(convergence)
+    add_input_options(convergence)
 
     report = commands.add_parser("report", help="figures and report.md of a finished study")
     report.add_argument("directory", type=Path)
@@ -137,6 +189,13 @@ def parser() -> argparse.ArgumentParser:
     report.add_argument("--compare", type=Path, default=None, help="a study of the other controller ambient")
     report.add_argument("--sensitivity", type=Path, default=None, help="a `hexa-uq sensitivity` directory")
     report.add_argument("--convergence", type=Path, default=None, help="a `hexa-uq convergence` directory")
+    report.add_argument(
+        "--ambient-compare",
+        type=Path,
+        default=None,
+        help="a study of another --ambient model (e.g. the paper's box beside a site-altitude study): "
+        "the final-error bands side by side",
+    )
     return top
 
 
@@ -164,24 +223,30 @@ def client_factory(args: argparse.Namespace) -> Callable[[], AbstractContextMana
     return partial(connect, args.workers, args.scheduler)
 
 
-def checked_box(args: argparse.Namespace) -> Box:
-    """The --T-range/--p-range box, refused (ValueError) unless it lies within
-    the ambient ranges the mode's FMU declares: nothing is flown otherwise."""
+def checked_space(args: argparse.Namespace) -> tuple[InputSpace, dict[str, str]]:
+    """The study's inputs (--ambient, --T-range, --p-range, --altitude-range,
+    --uncertain) and the unit of each varied FMU variable, refused
+    (ValueError) unless the mode's FMUs declare each as a parameter and
+    accept every value a bounded distribution can draw."""
     box = Box(tuple(args.T_range), tuple(args.p_range))
-    check_box(box, args.mode, fmu_dir(args))
-    return box
+    space = InputSpace(args.ambient, box, tuple(args.altitude_range), tuple(args.uncertain))
+    if args.ambient == BOX:
+        check_box(box, args.mode, fmu_dir(args))
+    return space, check_space(space, args.mode, fmu_dir(args))
 
 
 def run_mc(args: argparse.Namespace) -> None:
     from .study.pipeline import StudyPlan, run_study
 
     if args.samples is not None:
+        if args.uncertain or args.ambient != BOX:
+            raise ValueError("--samples flies the rows of its file; --uncertain and --ambient draw a design: give one")
         design = Design(tuple(read_samples(args.samples)), {"file": str(args.samples)})
     else:
-        box = checked_box(args)
+        space, units = checked_space(args)
         source = {"sampler": args.sampler, "n": args.n, "seed": args.seed, "T_range_K": args.T_range}
-        source["p_range_Pa"] = args.p_range
-        design = Design(tuple(draw(args.sampler, args.n, args.seed, box)), source)
+        source |= {"p_range_Pa": args.p_range, "inputs": space.as_json(units)}
+        design = Design(tuple(draw(args.sampler, args.n, args.seed, space)), source)
     plan = StudyPlan(settings_from(args, signals.STUDY), design, fmu_dir(args), args.chunk)
     run = run_study(plan, args.out, client_factory(args), restart=args.restart)
     summary = run.results.summary
@@ -203,16 +268,18 @@ def run_mc(args: argparse.Namespace) -> None:
 def run_convergence_command(args: argparse.Namespace) -> None:
     from .study.convergence import run_convergence
 
+    space, units = checked_space(args)
     summary = run_convergence(
         args.out,
         settings_from(args, signals.STUDY),
         client_factory(args),
         fmu_dir=fmu_dir(args),
-        box=checked_box(args),
+        box=space,
         n=args.n,
         base=args.base,
         seed=args.seed,
         chunk=args.chunk,
+        units=units,
     )
     widths = summary["final"]["band_width"]
     print(
@@ -234,16 +301,18 @@ def main(argv: Sequence[str] | None = None) -> int:
         elif args.command == "sensitivity":
             from .study.sensitivity import run_sensitivity
 
+            space, units = checked_space(args)
             run_sensitivity(
                 args.out,
                 settings_from(args, signals.STUDY),
                 client_factory(args),
-                box=checked_box(args),
+                box=space,
                 base=args.base,
                 seed=args.seed,
                 fmu_dir=fmu_dir(args),
                 restart=args.restart,
                 chunk=args.chunk,
+                units=units,
             )
         elif args.command == "convergence":
             run_convergence_command(args)
@@ -257,6 +326,7 @@ def main(argv: Sequence[str] | None = None) -> int:
                     compare=args.compare,
                     sensitivity=args.sensitivity,
                     convergence=args.convergence,
+                    ambient_compare=args.ambient_compare,
                 )
             )
     except (ValueError, FileNotFoundError, PlanMismatch) as e:

@@ -34,6 +34,8 @@ class Sample:
 
     index: int
     ambient: Ambient
+    # Uncertain FMU parameters other than the ambient (name, value in the FMU's unit), set as start values.
+    parameters: tuple[tuple[str, float], ...] = ()
 
 
 @dataclass(frozen=True)

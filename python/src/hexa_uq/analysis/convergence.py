@@ -13,7 +13,8 @@ import numpy as np
 from numpy.typing import NDArray
 
 from ..samplers.box import Box
-from .sobol_indices import PARAMETERS, indices
+from ..samplers.inputs import InputSpace, as_space
+from .sobol_indices import indices
 from .statistics import PERCENTILES
 
 # The two outputs: (column name, label with unit).
@@ -59,14 +60,17 @@ def prefix_bases(base: int) -> list[int]:
     return bases[::-1]
 
 
-def sobol_convergence(box: Box, values: NDArray[np.float64], base: int, seed: int) -> list[dict[str, Any]]:
-    """Indices of each output from the design's prefixes of 4 N' runs."""
+def sobol_convergence(
+    space: Box | InputSpace, values: NDArray[np.float64], base: int, seed: int
+) -> list[dict[str, Any]]:
+    """Indices of each output from the design's prefixes of N' (d + 2) runs (4 N' for T and p)."""
+    names = as_space(space).names()
     rows = []
     for prefix in prefix_bases(base):
-        runs = 4 * prefix
+        runs = (len(names) + 2) * prefix
         for j, output in enumerate(OUTPUTS):
-            found = indices(box, values[:runs, j], seed)
-            for k, parameter in enumerate(PARAMETERS):
+            found = indices(space, values[:runs, j], seed)
+            for k, parameter in enumerate(names):
                 entry = {"runs": runs, "base": prefix, "output": output, "parameter": parameter}
                 rows.append(entry | {name: v[k] for name, v in found.items()})
     return rows

@@ -29,6 +29,7 @@ class ClosedLoopRunner:
             values = ambient_values(sample.ambient)
             if self.settings.controller_ambient == CONTROLLER_MEASURED:
                 values |= assumed_values(sample.ambient)
+            values |= dict(sample.parameters)
             self._instance.begin(values)
             history = self._record()
             lost = altitude_lost(self._instance)

@@ -147,6 +147,12 @@ class CoSimRunner:
         plant_start = ambient_values(sample.ambient)
         measured = self.settings.controller_ambient == CONTROLLER_MEASURED
         controller_start = assumed_values(sample.ambient) if measured else {}
+        # An uncertain parameter is set in each FMU of the pair that declares it (m_t: the plant and the
+        # controller's design model alike, as in HexaAirship.fmu).
+        for name, value in sample.parameters:
+            for start, instance in ((plant_start, self._sim.plant), (controller_start, self._sim.controller)):
+                if instance.fmu.archive.has(name):
+                    start[name] = value
         try:
             self._sim.begin(plant_start, controller_start)
             history = self._sim.run(self.settings.step_s, self._steps, self._every, self.settings.signals)

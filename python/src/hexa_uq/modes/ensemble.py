@@ -117,6 +117,15 @@ class OutputLayout:
         return index
 
 
+def shared_parameters(sample: Sample) -> str | None:
+    """Why a sample with uncertain parameters beyond the ambient cannot fly here, or None
+    (the study refuses it before flying: `study.parameters.check_parameters_for_mode`)."""
+    if not sample.parameters:
+        return None
+    names = ", ".join(name for name, _ in sample.parameters)
+    return f"{ENSEMBLE}.fmu varies only {' and '.join(AMBIENT)} per vehicle, not {names}: not flown"
+
+
 def out_of_range(archive: FmuArchive, ambient: Ambient) -> str | None:
     """Why the FMU would refuse this sample's ambient (by its declared ranges), or None."""
     for name, value in zip(AMBIENT, (ambient.temperature_k, ambient.pressure_pa), strict=True):
@@ -194,7 +203,7 @@ class EnsembleRunner:
     def fly_chunk(self, samples: Sequence[Sample]) -> list[Flight]:
         """Every sample of `samples`, in order; those whose ambient is out of
         the FMU's declared ranges are rejected alone, the others fly together."""
-        refused = {s.index: out_of_range(self._archive, s.ambient) for s in samples}
+        refused = {s.index: shared_parameters(s) or out_of_range(self._archive, s.ambient) for s in samples}
         admitted = [s for s in samples if refused[s.index] is None]
         flown: dict[int, Flight] = {}
         if admitted:

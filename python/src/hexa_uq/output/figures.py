@@ -327,7 +327,8 @@ def convergence_figure(
         ax.legend(fontsize=8)
     ax = axes[2]
     styles = {"hold_offset_m": "-", "peak_horizontal_error_m": ":"}
-    colours = {"T_amb": "tab:red", "p_amb": "tab:blue"}
+    palette = ("tab:red", "tab:blue", "tab:green", "tab:purple", "tab:orange", "tab:brown")
+    colours = {q: palette[i % len(palette)] for i, q in enumerate(dict.fromkeys(r["parameter"] for r in sobol))}
     for output, style in styles.items():
         for parameter, colour in colours.items():
             rows = [r for r in sobol if r["output"] == output and r["parameter"] == parameter]
@@ -337,7 +338,7 @@ def convergence_figure(
             ax.plot(runs, s1, style, marker="o", ms=3, color=colour, label=f"S1 of {name}, {parameter}")
             ax.fill_between(runs, s1 - conf, s1 + conf, color=colour, alpha=0.12)
     ax.set_xscale("log", base=2)
-    ax.set_xlabel("runs of the Saltelli design, 4 N")
+    ax.set_xlabel("runs of the Saltelli design, N (d + 2)")
     ax.set_ylabel("first-order Sobol' index (1)")
     ax.set_title("Sobol' indices (shaded: 95 % intervals)")
     ax.set_ylim(-0.1, 1.1)

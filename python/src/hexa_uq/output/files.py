@@ -1,6 +1,6 @@
 """A finished study's output files, from its results:
 
-samples.csv      one row per sample: ambient, status, message, metrics
+samples.csv      one row per sample: ambient, uncertain parameters, status, message, metrics
 histories.zarr   the successful samples' time histories (xarray, Zarr)
 statistics.csv   mean and 95 % band of each signal at every output instant
 convergence.csv  delta_p (61) and delta_a (62) against n_s
@@ -47,13 +47,17 @@ def write(
 
 
 def write_samples_csv(path: Path, results: StudyResults) -> None:
+    # One column per uncertain parameter beyond the ambient (its FMU variable name; units in study.json).
+    parameters = list(dict.fromkeys(name for f in results.flights for name, _ in f.sample.parameters))
     with atomic_write(path) as f:
         out = csv.writer(f)
-        out.writerow(["index", "T_amb", "p_amb", "status", "message", *METRIC_NAMES])
+        out.writerow(["index", "T_amb", "p_amb", *parameters, "status", "message", *METRIC_NAMES])
         for flight, metric in zip(results.flights, results.metrics, strict=True):
             values = [repr(v) for v in metric.as_row().values()] if metric else [""] * len(METRIC_NAMES)
             ambient = flight.sample.ambient
+            drawn = dict(flight.sample.parameters)
             identity = [flight.sample.index, repr(ambient.temperature_k), repr(ambient.pressure_pa)]
+            identity += [repr(drawn[name]) if name in drawn else "" for name in parameters]
             out.writerow([*identity, flight.status, flight.message, *values])
 
 

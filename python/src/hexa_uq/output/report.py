@@ -22,6 +22,7 @@ from .atomic import atomic_write
 from .files import CONVERGENCE_CSV, SAMPLES_CSV, STATISTICS_CSV, SUMMARY
 
 # Section 5 of the paper (Figs. 11-12): what it reports for its 100 samples.
+AIR_GAS_CONSTANT_J_KG_K = 286.9  # R_air (56), for the densities a design drew
 PAPER_SPREADS = {
     "horizontal_m": ("less than 5 cm", 0.05),
     "altitude_m": ("about 70 cm", 0.70),
@@ -76,6 +77,7 @@ def write_report(
     compare: Path | None = None,
     sensitivity: Path | None = None,
     convergence: Path | None = None,
+    ambient_compare: Path | None = None,
 ) -> Path:
     study = load(directory)
     s = study.summary
@@ -110,6 +112,8 @@ def write_report(
             figure_dir / "fig17_controller_ambient_comparison.png", pair
         )
     text = render(study, paths, other, nominal, sensitivity, convergence=convergence)
+    if ambient_compare is not None:
+        text += "\n".join(ambient_model_section(study, load(ambient_compare)))
     with atomic_write(directory / "report.md") as f:
         f.write(text)
     return directory / "report.md"
@@ -235,6 +239,61 @@ def render(
         "",
     ]
     return "\n".join(lines)
+
+
+def ambient_model(study: Study) -> str:
+    """The ambient model a study drew (`--ambient`; studies before it, and --samples files: the box)."""
+    inputs = study.summary.get("design", {}).get("inputs", {})
+    return str(inputs.get("ambient", "box"))
+
+
+def ambient_model_section(study: Study, other: Study) -> list[str]:
+    """Two studies of different ambient models (e.g. site-altitude and the
+    paper's independent box) side by side: what each drew, and the 95 %
+    bands of the final errors (docs/uq.md)."""
+    low_q, high_q = PERCENTILES
+    pair = [(ambient_model(s), s) for s in (study, other)]
+
+    def band(s: Study, name: str, scale: float, unit: str) -> tuple[str, float]:
+        values = s.column(name) * scale
+        low, high = np.percentile(values, PERCENTILES)
+        return f"{low:.3f} to {high:.3f} {unit} (width {high - low:.3f})", float(high - low)
+
+    rows: dict[str, list[str]] = {}
+    widths: dict[str, list[float]] = {}
+    for _, s in pair:
+        t, p = s.column("T_amb"), s.column("p_amb")
+        density = p / (AIR_GAS_CONSTANT_J_KG_K * t)
+        rows.setdefault("samples (ok)", []).append(str(len(t)))
+        rows.setdefault("T drawn", []).append(f"{t.min() - 273.15:.1f} to {t.max() - 273.15:.1f} degC")
+        rows.setdefault("p drawn", []).append(f"{p.min():.0f} to {p.max():.0f} Pa")
+        rows.setdefault("air density drawn", []).append(f"{density.min():.4f} to {density.max():.4f} kg/m^3")
+        correlation = float(np.corrcoef(t, p)[0, 1]) if len(t) > 2 else float("nan")
+        rows.setdefault("correlation of T and p", []).append(f"{correlation:+.2f}")
+        for label, name, scale, unit in (
+            ("final altitude error", "hold_offset_m", 1.0, "m"),
+            ("peak horizontal error", "peak_horizontal_error_m", 100.0, "cm"),
+        ):
+            text, width = band(s, name, scale, unit)
+            rows.setdefault(f"{label}, {low_q:g}-{high_q:g} percentile", []).append(text)
+            widths.setdefault(label, []).append(width)
+    (a, _), (b, _) = pair
+    lines = [
+        f"## Ambient model: `{a}` beside `{b}`",
+        "",
+        f"This study ({a}) and {_relative(other.directory, study.directory)} ({b}). The hold offset follows the "
+        "air density p / (R_air T) (docs/model.md section 9): a model that draws T and p together draws "
+        "another range of densities than the independent box, and so another altitude band.",
+        "",
+        f"| | `{a}` | `{b}` |",
+        "|---|---|---|",
+        *(f"| {label} | {x} | {y} |" for label, (x, y) in rows.items()),
+        "",
+    ]
+    for label, (x, y) in widths.items():
+        ratio = f"{x / y:.2f} times" if y > 0 else "against a zero"
+        lines.append(f"- The {label}'s band under `{a}` is {ratio} its width under `{b}`.")
+    return [*lines, ""]
 
 
 def nominal_section(directory: Path, start: Path) -> list[str]:

@@ -1,4 +1,4 @@
-"""Plain Monte Carlo: independent uniform points of the unit square."""
+"""Plain Monte Carlo: independent uniform points of the unit cube."""
 
 from __future__ import annotations
 
@@ -6,6 +6,6 @@ import numpy as np
 from numpy.typing import NDArray
 
 
-def unit_points(n: int, rng: np.random.Generator) -> NDArray[np.float64]:
-    """`n` independent uniform points in [0, 1)^2."""
-    return rng.random((n, 2))
+def unit_points(n: int, rng: np.random.Generator, dimensions: int = 2) -> NDArray[np.float64]:
+    """`n` independent uniform points in [0, 1)^dimensions."""
+    return rng.random((n, dimensions))

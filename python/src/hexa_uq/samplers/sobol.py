@@ -6,12 +6,12 @@ import numpy as np
 from numpy.typing import NDArray
 
 
-def unit_points(n: int, rng: np.random.Generator) -> NDArray[np.float64]:
-    """The first `n` points in [0, 1)^2 of a scrambled Sobol' sequence."""
+def unit_points(n: int, rng: np.random.Generator, dimensions: int = 2) -> NDArray[np.float64]:
+    """The first `n` points in [0, 1)^dimensions of a scrambled Sobol' sequence."""
     # Imported here: scipy.stats is slow to import, and every
     # Dask worker process imports the samplers' importers.
     from scipy.stats import qmc
 
     # Balance properties hold for powers of 2; scipy warns otherwise.
-    points: NDArray[np.float64] = qmc.Sobol(d=2, scramble=True, rng=rng).random(n)
+    points: NDArray[np.float64] = qmc.Sobol(d=dimensions, scramble=True, rng=rng).random(n)
     return points

@@ -46,9 +46,11 @@ from ..fmu.archive import fmu_path
 from ..modes.registry import MODES
 from ..output.atomic import atomic_write
 from ..samplers.box import Box
+from ..samplers.inputs import InputSpace, as_space
 from ..samplers.registry import draw
 from ..signals import POSITION, REFERENCE
 from .cluster import fly
+from .parameters import check_parameters_for_mode
 from .pipeline import check_settings, chunk_size, workers_of
 
 SIGNALS = (*POSITION, *REFERENCE)  # all a mission's two numbers need
@@ -93,12 +95,13 @@ def run_convergence(
     client_factory: Callable[[], AbstractContextManager[Any]],
     *,
     fmu_dir: Path,
-    box: Box,
+    box: Box | InputSpace,
     n: int,
     base: int,
     seed: int,
     chunk: int | None = None,
     say: Callable[[str], None] = print,
+    units: dict[str, str] | None = None,
 ) -> dict[str, Any]:
     """Fly both designs and write, in `out`: convergence_samples.csv,
     band_convergence.csv, sobol_convergence.csv, convergence.json and
@@ -111,7 +114,9 @@ def run_convergence(
     for path in files.values():
         if not path.is_file():
             raise FileNotFoundError(f"{path} not found: build the FMUs with `make fmus` or pass --fmu-dir")
-    monte_carlo, saltelli = draw("mc", n, seed, box), saltelli_samples(box, base, seed)
+    space = as_space(box)
+    check_parameters_for_mode(settings.mode, space.varied())
+    monte_carlo, saltelli = draw("mc", n, seed, space), saltelli_samples(space, base, seed)
     with client_factory() as client:
         started = time.perf_counter()
         mc = fly_outcomes(client, files, settings, monte_carlo, chunk)
@@ -126,6 +131,7 @@ def run_convergence(
         out / "convergence_samples.csv",
         [
             {"index": o.sample.index, "T_amb": o.sample.ambient.temperature_k, "p_amb": o.sample.ambient.pressure_pa}
+            | dict(o.sample.parameters)
             | {"status": o.status, "message": o.message}
             | dict(zip(OUTPUTS, o.values, strict=True))
             for o in mc
@@ -143,13 +149,14 @@ def run_convergence(
     failed = [o.sample.index for o in design if o.status != OK]
     if failed:
         raise ValueError(f"Sobol' indices need every run of the Saltelli design; runs {failed[:10]} failed")
-    sobol = sobol_convergence(box, np.array([o.values for o in design]), base, seed)
+    sobol = sobol_convergence(space, np.array([o.values for o in design]), base, seed)
     write_csv(out / "sobol_convergence.csv", sobol)
     summary = {
         "mode": settings.mode,
         "monte_carlo": {"n": n, "seed": seed, "succeeded": len(good), "wall_time_s": mc_s},
         "saltelli": {"base": base, "runs": len(saltelli), "seed": seed, "wall_time_s": saltelli_s},
-        "box": {"T_range_K": box.temperature_k, "p_range_Pa": box.pressure_pa},
+        "box": {"T_range_K": space.box.temperature_k, "p_range_Pa": space.box.pressure_pa},
+        "inputs": space.as_json(units),
         "percentiles": list(PERCENTILES),
         "bootstrap": {"resamples": BOOTSTRAP_RESAMPLES, "confidence_level": CONFIDENCE},
         "final": {

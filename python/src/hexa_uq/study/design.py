@@ -4,6 +4,7 @@ a file, and how they were chosen (kept in the study's plan)."""
 from __future__ import annotations
 
 import csv
+from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -18,7 +19,16 @@ class Design:
 
     def as_json(self) -> dict[str, Any]:
         rows = [[s.ambient.temperature_k, s.ambient.pressure_pa] for s in self.samples]
-        return {"source": self.source, "T_amb_p_amb": rows}
+        record: dict[str, Any] = {"source": self.source, "T_amb_p_amb": rows}
+        names = parameter_names(self.samples)
+        if names:  # absent from the paper's design, so its plans read as before
+            record["parameters"] = {"names": names, "rows": [[v for _, v in s.parameters] for s in self.samples]}
+        return record
+
+
+def parameter_names(samples: Sequence[Sample]) -> list[str]:
+    """The uncertain parameters (other than the ambient) of a design, in order."""
+    return list(dict.fromkeys(name for s in samples for name, _ in s.parameters))
 
 
 def read_samples(path: Path) -> list[Sample]:

@@ -26,7 +26,8 @@ from ..output import files as output_files
 from ..output.atomic import atomic_write
 from .cluster import fly
 from .cluster import landed as encoded
-from .design import Design
+from .design import Design, parameter_names
+from .parameters import check_parameters_for_mode
 from .ranges import check_samples, descriptions_of
 from .store import StudyStore
 
@@ -120,6 +121,7 @@ def run_study(
         if not path.is_file():
             raise FileNotFoundError(f"{path} not found: build the FMUs with `make fmus` or pass --fmu-dir")
     fmus = {model: FmuArchive(path) for model, path in files.items()}
+    check_parameters_for_mode(plan.settings.mode, parameter_names(plan.design.samples))
     check_samples(plan.design.samples, descriptions_of(fmus))
     store = StudyStore(directory, plan.settings.signals)
     notice = store.prepare(plan_record(plan, fmus), restart)

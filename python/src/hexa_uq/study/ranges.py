@@ -1,5 +1,6 @@
-"""The ambient ranges the FMUs declare (the min and max of `T_amb` and
-`p_amb` in their modelDescription.xml), checked before anything is flown:
+"""The ranges the FMUs declare (the min and max of `T_amb`, `p_amb` and of
+any uncertain parameter in their modelDescription.xml), checked before
+anything is flown:
 a study box or a design row outside them would only fly into the FMU's
 refusal, sample after sample."""
 
@@ -37,18 +38,20 @@ class DeclaredRange:
         return f"[{self.low:g}, {self.high:g}] {self.unit} of {self.name} declared by {self.model}.fmu"
 
 
-def declared_ranges(descriptions: Iterable[Any]) -> dict[str, DeclaredRange]:
-    """The declared range of each ambient variable that every model
-    description (FMPy's) having it accepts: the intersection of their ranges,
-    named after the last FMU that narrowed it."""
+def declared_ranges(descriptions: Iterable[Any], parameters: Iterable[str] = ()) -> dict[str, DeclaredRange]:
+    """The declared range of each ambient variable (and of each of
+    `parameters`) that every model description (FMPy's) having it accepts:
+    the intersection of their ranges, named after the last FMU that narrowed it."""
     ranges: dict[str, DeclaredRange] = {}
+    wanted = [(name, unit) for name, unit, _ in AMBIENT] + [(name, "") for name in parameters]
     for description in descriptions:
         model = description.coSimulation.modelIdentifier
         variables = variables_by_name(description)
-        for name, unit, _ in AMBIENT:
+        for name, wanted_unit in wanted:
             variable = variables.get(name)
             if variable is None:
                 continue
+            unit = wanted_unit or variable.unit or "1"
             low, high = declared_range(variable)
             known = ranges.get(name)
             if known is None:
@@ -82,20 +85,22 @@ def check_box(box: Box, mode: str, fmu_dir: Path) -> None:
 
 
 def check_samples(samples: Sequence[Sample], descriptions: Iterable[Any]) -> None:
-    """Refuse (ValueError) a design with a row outside the declared ranges,
-    naming the rows (the first `MAX_ROWS_NAMED`) and the range."""
-    ranges = declared_ranges(descriptions)
+    """Refuse (ValueError) a design with a value outside the declared ranges
+    (its ambient or an uncertain parameter's), naming the first
+    `MAX_ROWS_NAMED` and the range, and counting them all."""
+    parameters = dict.fromkeys(name for sample in samples for name, _ in sample.parameters)
+    ranges = declared_ranges(descriptions, parameters)
     bad: list[str] = []
     for sample in samples:
-        values = (sample.ambient.temperature_k, sample.ambient.pressure_pa)
-        for (name, _, _), value in zip(AMBIENT, values, strict=True):
+        values = [("T_amb", sample.ambient.temperature_k), ("p_amb", sample.ambient.pressure_pa), *sample.parameters]
+        for name, value in values:
             declared = ranges.get(name)
             if declared is not None and not declared.contains(value):
                 bad.append(f"sample {sample.index}: {name} = {value!r} is outside {declared.text()}")
     if bad:
         more = f" (and {len(bad) - MAX_ROWS_NAMED} more)" if len(bad) > MAX_ROWS_NAMED else ""
         raise ValueError(
-            f"{len(bad)} ambient value(s) of the design lie outside the FMU's declared ranges, "
+            f"{len(bad)} value(s) of the design lie outside the FMU's declared ranges, "
             f"so nothing was flown: {'; '.join(bad[:MAX_ROWS_NAMED])}{more}"
         )
 

@@ -1,6 +1,7 @@
 """`hexa-uq sensitivity`: first-order and total Sobol' indices of the final
-altitude error and of the peak horizontal error with respect to T and p
-(SALib: Saltelli's design, Jansen/Saltelli estimators, bootstrap intervals)."""
+altitude error and of the peak horizontal error with respect to the
+study's uncertain inputs, T and p by default (SALib: Saltelli's design,
+Jansen/Saltelli estimators, bootstrap intervals)."""
 
 from __future__ import annotations
 
@@ -12,11 +13,12 @@ from typing import Any
 
 import numpy as np
 
-from ..analysis.sobol_indices import CONFIDENCE, PARAMETERS, indices, saltelli_samples
+from ..analysis.sobol_indices import CONFIDENCE, indices, saltelli_samples
 from ..flight import RunSettings
 from ..output import figures
 from ..output.atomic import atomic_write
 from ..samplers.box import Box
+from ..samplers.inputs import InputSpace, as_space
 from .design import Design
 from .pipeline import StudyPlan, run_study
 
@@ -32,17 +34,20 @@ def run_sensitivity(
     settings: RunSettings,
     client_factory: Callable[[], Any],
     *,
-    box: Box,
+    box: Box | InputSpace,
     base: int,
     seed: int,
     fmu_dir: Path,
     restart: bool = False,
     chunk: int | None = None,
+    units: dict[str, str] | None = None,
 ) -> list[dict[str, Any]]:
     """Fly the Saltelli design in `out` (a resumable study) and write
     sensitivity.csv, sensitivity.json and figures/sobol_indices.png."""
-    samples = saltelli_samples(box, base, seed)
-    source = {"saltelli_base": base, "seed": seed, "T_range_K": box.temperature_k, "p_range_Pa": box.pressure_pa}
+    space = as_space(box)
+    samples = saltelli_samples(space, base, seed)
+    source = {"saltelli_base": base, "seed": seed, "T_range_K": space.box.temperature_k}
+    source |= {"p_range_Pa": space.box.pressure_pa, "inputs": space.as_json(units)}
     plan = StudyPlan(settings, Design(tuple(samples), source), fmu_dir, chunk)
     run = run_study(plan, out, client_factory, restart=restart)
     failed = [f.sample.index for f in run.results.flights if not f.ok]
@@ -51,8 +56,8 @@ def run_sensitivity(
     table = []
     for output, metric in OUTPUTS.items():
         values = np.array([getattr(m, metric) for m in run.results.metrics if m is not None])
-        found = indices(box, values, seed)
-        for j, parameter in enumerate(PARAMETERS):
+        found = indices(space, values, seed)
+        for j, parameter in enumerate(space.names()):
             table.append({"output": output, "parameter": parameter} | {k: v[j] for k, v in found.items()})
     with atomic_write(out / "sensitivity.csv") as f:
         writer = csv.DictWriter(f, fieldnames=list(table[0]))

@@ -35,9 +35,10 @@ RUNS_DIR = "runs"
 
 
 def same_sample(a: Sample, b: Sample) -> bool:
-    """Equal index and ambient (a NaN from a samples file equals itself)."""
-    values = [[x.ambient.temperature_k, x.ambient.pressure_pa] for x in (a, b)]
-    return a.index == b.index and bool(np.array_equal(values[0], values[1], equal_nan=True))
+    """Equal index, ambient and parameters (a NaN from a samples file equals itself)."""
+    values = [[x.ambient.temperature_k, x.ambient.pressure_pa, *(v for _, v in x.parameters)] for x in (a, b)]
+    names = [[n for n, _ in x.parameters] for x in (a, b)]
+    return a.index == b.index and names[0] == names[1] and bool(np.array_equal(values[0], values[1], equal_nan=True))
 
 
 class PlanMismatch(Exception):
@@ -139,6 +140,8 @@ def encode(flight: Flight) -> bytes:
         buffer,
         index=flight.sample.index,
         ambient=np.array([flight.sample.ambient.temperature_k, flight.sample.ambient.pressure_pa]),
+        parameter_names=np.array([n for n, _ in flight.sample.parameters], dtype=np.str_),
+        parameter_values=np.array([v for _, v in flight.sample.parameters], dtype=np.float64),
         status=flight.status,
         message=flight.message,
         shape=np.array(history.shape),
@@ -151,7 +154,12 @@ def encode(flight: Flight) -> bytes:
 
 def decode(payload: bytes) -> Flight:
     with np.load(io.BytesIO(payload), allow_pickle=False) as data:
-        sample = Sample(int(data["index"]), Ambient(*(float(x) for x in data["ambient"])))
+        parameters: tuple[tuple[str, float], ...] = ()
+        if "parameter_names" in data:  # files written before uncertain parameters hold none
+            parameters = tuple(
+                (str(n), float(v)) for n, v in zip(data["parameter_names"], data["parameter_values"], strict=True)
+            )
+        sample = Sample(int(data["index"]), Ambient(*(float(x) for x in data["ambient"])), parameters)
         shape = tuple(int(n) for n in data["shape"])
         history = None
         if shape[0] > 0:
