@@ -74,6 +74,10 @@ def test_each_distribution_has_its_mean_and_variance_through_each_sampler(sample
         kurtosis = float(stats.kurtosis(values, fisher=False))
         assert abs(values.mean() - mean) < 4 * math.sqrt(variance / n), (text, values.mean(), mean)
         assert abs(values.var() - variance) < 4 * variance * math.sqrt((kurtosis - 1) / n), (text, values.var())
+    # Independent inputs: no two coordinates correlate beyond 4 standard errors (1 / sqrt(n)).
+    table = np.array([[v for _, v in s.parameters] for s in samples])
+    correlations = np.corrcoef(stats.rankdata(table, axis=0), rowvar=False)
+    assert np.all(np.abs(correlations[np.triu_indices(len(CASES), 1)]) < 4 / math.sqrt(n))
 
 
 def test_the_uncertain_parameters_do_not_move_the_nominal_ambient() -> None:
@@ -142,6 +146,13 @@ def test_an_extra_input_is_one_more_dimension_after_the_ambient() -> None:
     samples = saltelli_samples(space, 8, 2)
     assert len(samples) == 8 * (3 + 2)
     assert [name for name, _ in samples[0].parameters] == ["m_t"]
+
+
+def test_a_prefix_of_a_saltelli_design_is_the_design_of_the_smaller_base_in_any_dimension() -> None:
+    # What `sobol_convergence` relies on: the first N' (d + 2) rows of base N are base N'.
+    space = InputSpace(uncertain=(parse_uncertain("m_t=normal(9.392,0.05)"),))
+    big, small = (saltelli_samples(space, base, 3) for base in (64, 16))
+    assert [(s.ambient, s.parameters) for s in big[: 16 * 5]] == [(s.ambient, s.parameters) for s in small]
 
 
 def test_the_parser_reads_each_form_and_refuses_the_rest() -> None:

@@ -68,6 +68,8 @@ def test_an_uncertain_mass_reaches_the_fmu_and_is_recorded(
         force = histories["F_cmd"].values[:, -1]
         assert list(histories["sample"].values) == [int(r["index"]) for r in table]
     np.testing.assert_allclose(force - nominal_force_command_n, (masses - NOMINAL_MASS_KG) * GRAVITY, atol=2e-3)
+    # The controller's design model has the same m_t (one parameter in HexaAirship.fmu): no altitude offset.
+    assert max(abs(float(r["hold_offset_m"])) for r in table) < 1e-3
     # study.json: the input, its distribution, arguments and unit, and the drawn rows.
     plan = json.loads((out / "study.json").read_text())
     inputs = plan["design"]["source"]["inputs"]
@@ -82,6 +84,22 @@ def test_an_uncertain_mass_reaches_the_fmu_and_is_recorded(
         }
     ]
     assert plan["design"]["parameters"] == {"names": ["m_t"], "rows": [[m] for m in masses]}
+
+
+def test_cosim_sets_an_uncertain_parameter_in_the_plant_and_the_controller_alike(
+    in_process: None, tmp_path: Path, nominal_force_command_n: float
+) -> None:
+    out = tmp_path / "cosim"
+    args = ["mc", "--out", str(out), "--mode", "cosim", "--step", "0.005", *MASS_STUDY[:2], *MASS_STUDY[4:]]
+    assert main(args) == 0
+    table = rows(out / "samples.csv")
+    masses = np.array([float(r["m_t"]) for r in table])
+    with xr.open_zarr(out / "histories.zarr", consolidated=False) as histories:
+        force = histories["F_cmd"].values[:, -1]
+    # The plant's weight (the force moves by (m_t - 9.392 kg) g) and the controller's model of it (its
+    # feed-forward matches, so no altitude offset: a controller left at 9.392 kg would sag by dm g / (m K1_33)).
+    np.testing.assert_allclose(force - nominal_force_command_n, (masses - NOMINAL_MASS_KG) * GRAVITY, atol=1e-2)
+    assert max(abs(float(r["hold_offset_m"])) for r in table) < 1e-3
 
 
 def test_a_resume_with_another_uncertain_set_is_refused(
@@ -174,3 +192,17 @@ def test_the_site_altitude_model_flies_and_the_report_compares_it_with_the_box(
         errors = np.array([float(r["hold_offset_m"]) for r in rows(directory / "samples.csv")])
         low, high = np.percentile(errors, [2.5, 97.5])
         assert f"{low:.3f} to {high:.3f} m (width {high - low:.3f})" in section
+
+
+def test_sobol_indices_of_the_site_altitude_and_temperature(tmp_path: Path) -> None:
+    out = tmp_path / "site-sobol"
+    args = ["sensitivity", "--out", str(out), "--mode", "ensemble", "--ambient", "site-altitude", "--base", "32"]
+    assert main(args) == 0
+    table = rows(out / "sensitivity.csv")
+    assert json.loads((out / "sensitivity.json").read_text())["runs"] == 32 * (2 + 2)
+    altitude_error = {r["parameter"]: r for r in table if r["output"] == "final altitude error (m)"}
+    assert list(altitude_error) == ["T_amb", "h_site"]
+    # The hold offset follows the air density p / (R T): over 0-2000 m p falls by 23 %, while T spans
+    # 273-313 K (14 %), so the altitude carries most of the variance.
+    assert float(altitude_error["h_site"]["ST"]) > float(altitude_error["T_amb"]["ST"])
+    assert float(altitude_error["h_site"]["ST"]) > 0.5
