@@ -18,12 +18,15 @@ from SALib.sample import sobol as sobol_design
 from scipy import stats
 
 from hexa_uq.analysis.sobol_indices import saltelli_samples
-from hexa_uq.fmu.archive import default_fmu_dir
+from hexa_uq.flight import OK, REJECTED, Ambient, RunSettings, Sample
+from hexa_uq.fmu.archive import CLOSED_LOOP, ENSEMBLE, FmuArchive, default_fmu_dir, fmu_path
+from hexa_uq.modes.ensemble import EnsembleRunner, shared_parameters
 from hexa_uq.samplers import barometric
 from hexa_uq.samplers.box import P_RANGE_PA, T_RANGE_K, Box
 from hexa_uq.samplers.inputs import NOMINAL, SITE_ALTITUDE, InputSpace
 from hexa_uq.samplers.registry import SAMPLERS, draw, unit_points
 from hexa_uq.samplers.uncertain import UncertainInputError, parse_uncertain
+from hexa_uq.signals import STUDY
 from hexa_uq.study.parameters import check_parameters_for_mode, check_space
 
 DATA = Path(__file__).parent / "data"
@@ -249,3 +252,19 @@ def test_the_ensemble_refuses_any_parameter_but_the_per_vehicle_ambient() -> Non
         ValueError, match=r"cannot vary m_t.*only T_amb and p_amb per vehicle.*--mode closed-loop, cosim"
     ):
         check_parameters_for_mode("ensemble", ["T_amb", "p_amb", "m_t"])
+
+
+def test_the_ensemble_runner_itself_rejects_a_sample_with_a_shared_parameter() -> None:
+    # The study refuses such a design before flying; the runner would not silently drop the parameter either.
+    with_mass = Sample(3, Ambient(293.15, 101325.0), (("m_t", 9.5),))
+    reason = shared_parameters(with_mass)
+    assert reason is not None and "varies only T_amb and p_amb per vehicle, not m_t" in reason
+    assert shared_parameters(Sample(3, Ambient(293.15, 101325.0))) is None
+    fmus = {model: FmuArchive(fmu_path(model)) for model in (ENSEMBLE, CLOSED_LOOP)}
+    runner = EnsembleRunner(fmus, RunSettings("ensemble", STUDY))
+    try:
+        flights = runner.fly_chunk([Sample(0, Ambient(293.15, 101325.0)), with_mass])
+    finally:
+        runner.close()
+    assert [f.status for f in flights] == [OK, REJECTED]
+    assert flights[1].message == reason
