@@ -1,4 +1,4 @@
-"""The `hexa-uq` command: nominal | mc | sensitivity | convergence | report."""
+"""The `hexa-uq` command: nominal | mc | sensitivity | convergence | surrogate | report."""
 
 from __future__ import annotations
 
@@ -131,13 +131,53 @@ def parser() -> argparse.ArgumentParser:
     add_seed_option(convergence)
     add_box_options(convergence)
 
+    add_surrogate_command(commands)
+
     report = commands.add_parser("report", help="figures and report.md of a finished study")
     report.add_argument("directory", type=Path)
     report.add_argument("--nominal", type=Path, default=None, help="a `hexa-uq nominal` directory (Figs. 6-9)")
     report.add_argument("--compare", type=Path, default=None, help="a study of the other controller ambient")
     report.add_argument("--sensitivity", type=Path, default=None, help="a `hexa-uq sensitivity` directory")
     report.add_argument("--convergence", type=Path, default=None, help="a `hexa-uq convergence` directory")
+    report.add_argument("--surrogate", type=Path, default=None, help="a `hexa-uq surrogate` directory")
     return top
+
+
+def add_surrogate_command(commands: Any) -> None:
+    """`hexa-uq surrogate`: its own options (it flies the ensemble FMU in this process)."""
+    surrogate = commands.add_parser(
+        "surrogate",
+        help="polynomial-chaos expansions (OpenTURNS) of the final altitude and peak horizontal error from a "
+        "Latin-hypercube design through the ensemble FMU: leave-one-out and held-out errors, Sobol' indices",
+    )
+    surrogate.add_argument("--out", type=Path, required=True, help="output directory (created; files replaced)")
+    surrogate.add_argument("--n", type=int, default=64, help="Latin-hypercube design runs (default 64)")
+    surrogate.add_argument("--degree", type=int, default=4, help="total polynomial degree (default 4)")
+    surrogate.add_argument("--held-out", type=int, default=200, help="fresh Monte Carlo runs to test on (default 200)")
+    add_seed_option(surrogate, help="seed of the design (the held-out sample's is derived from it; default 1)")
+    surrogate.add_argument(
+        "--sensitivity", type=Path, default=None, help="a `hexa-uq sensitivity` directory: its indices beside the PCE's"
+    )
+    surrogate.add_argument("--chunk", type=int, default=None, help="vehicles per FMU instance (default: all that fit)")
+    surrogate.add_argument(
+        "--fmu-dir", type=Path, default=None, help=f"where the FMUs are (default {default_fmu_dir()})"
+    )
+
+
+def run_surrogate_command(args: argparse.Namespace) -> None:
+    from .study.surrogate import run_surrogate
+
+    run_surrogate(
+        args.out,
+        fmu_dir=args.fmu_dir,
+        n=args.n,
+        degree=args.degree,
+        seed=args.seed,
+        held_out=args.held_out,
+        sensitivity=args.sensitivity,
+        chunk=args.chunk,
+    )
+    print(f"surrogate: {args.out / 'surrogate.md'}")
 
 
 def fmu_dir(args: argparse.Namespace) -> Path:
@@ -247,6 +287,8 @@ def main(argv: Sequence[str] | None = None) -> int:
             )
         elif args.command == "convergence":
             run_convergence_command(args)
+        elif args.command == "surrogate":
+            run_surrogate_command(args)
         elif args.command == "report":
             from .output.report import write_report
 
@@ -257,6 +299,7 @@ def main(argv: Sequence[str] | None = None) -> int:
                     compare=args.compare,
                     sensitivity=args.sensitivity,
                     convergence=args.convergence,
+                    surrogate=args.surrogate,
                 )
             )
     except (ValueError, FileNotFoundError, PlanMismatch) as e:

@@ -76,6 +76,7 @@ def write_report(
     compare: Path | None = None,
     sensitivity: Path | None = None,
     convergence: Path | None = None,
+    surrogate: Path | None = None,
 ) -> Path:
     study = load(directory)
     s = study.summary
@@ -109,7 +110,7 @@ def write_report(
         paths["comparison"] = figures.controller_ambient_comparison(
             figure_dir / "fig17_controller_ambient_comparison.png", pair
         )
-    text = render(study, paths, other, nominal, sensitivity, convergence=convergence)
+    text = render(study, paths, other, nominal, sensitivity, convergence=convergence, surrogate=surrogate)
     with atomic_write(directory / "report.md") as f:
         f.write(text)
     return directory / "report.md"
@@ -123,6 +124,7 @@ def render(
     sensitivity: Path | None,
     *,
     convergence: Path | None = None,
+    surrogate: Path | None = None,
 ) -> str:
     s, d = study.summary, study.directory
     spread = s["spread_95"]
@@ -226,6 +228,8 @@ def render(
         lines += sensitivity_section(sensitivity, d)
     if convergence is not None:
         lines += convergence_section(convergence, d)
+    if surrogate is not None:
+        lines += surrogate_section(surrogate, d)
     lines += [
         "## Files",
         "",
@@ -308,3 +312,22 @@ def convergence_section(directory: Path, start: Path) -> list[str]:
         )
     lines += ["", f"![convergence]({_relative(directory / 'figures' / 'convergence.png', start)})", ""]
     return lines
+
+
+def surrogate_section(directory: Path, start: Path) -> list[str]:
+    """`hexa-uq surrogate`: the expansions' errors and their Sobol' indices beside Saltelli's."""
+    from .surrogate_text import error_table, index_table, runs_line
+
+    result = json.loads((directory / "surrogate.json").read_text())
+    return [
+        "## Polynomial-chaos surrogate (OpenTURNS)",
+        "",
+        runs_line(result),
+        "",
+        *error_table(result),
+        "",
+        *index_table(result),
+        "",
+        f"![surrogate]({_relative(directory / 'figures' / 'surrogate.png', start)})",
+        "",
+    ]
