@@ -63,6 +63,9 @@ uq:
 	$(HEXA_UQ) sensitivity --out results/sensitivity --base 32
 	$(HEXA_UQ) convergence --out results/convergence --n 1000 --base 256
 	$(HEXA_UQ) report results/mc --nominal results/nominal --compare results/mc-measured --sensitivity results/sensitivity --convergence results/convergence
+	@# The polynomial-chaos surrogate beside the Saltelli indices, then the report again with its section.
+	$(HEXA_UQ) surrogate --out results/surrogate --sensitivity results/sensitivity
+	$(HEXA_UQ) report results/mc --nominal results/nominal --compare results/mc-measured --sensitivity results/sensitivity --convergence results/convergence --surrogate results/surrogate
 	@echo "results in results/: the report is results/mc/report.md (figures in results/*/figures/)"
 
 ## test: every check and every test.
@@ -191,6 +194,9 @@ python-lint: venv
 	cd python && ../$(MYPY)
 	$(MYPY) --config-file python/pyproject.toml tools
 	$(MYPY) --config-file python/pyproject.toml --no-warn-return-any --allow-untyped-calls tests/python
+	$(RUFF) check --config python/pyproject.toml examples
+	$(RUFF) format --check --config python/pyproject.toml examples
+	$(MYPY) --config-file python/pyproject.toml --allow-untyped-calls examples
 	$(RUFF) format --check tests/importers
 	$(RUFF) check tests/importers
 	cd tests/importers && ../../$(MYPY) .
