@@ -41,8 +41,9 @@ def closed_loop_positions(points: list[tuple[float, float]]) -> np.ndarray:
         flights = [runner.fly(Sample(i, Ambient(t, p))) for i, (t, p) in enumerate(points)]
     finally:
         runner.close()
-    assert all(f.history is not None for f in flights)
-    return np.array([f.history[-1] for f in flights])
+    histories = [f.history for f in flights]
+    assert all(h is not None for h in histories)
+    return np.array([h[-1] for h in histories if h is not None])
 
 
 def test_the_simulate_fmu_loop_gives_hexa_uq_nominals_final_altitude(tmp_path: Path) -> None:

@@ -219,7 +219,7 @@ def test_the_report_section_shows_the_surrogates_numbers(surrogate: Path) -> Non
     result = json.loads((surrogate / "surrogate.json").read_text())
     text = "\n".join(surrogate_section(surrogate, surrogate.parent))
     q2 = result["outputs"][0]["leave_one_out"]["q2"]
-    assert f"| final altitude error | {q2:.6f} |" in text
+    assert f"| final altitude error | {1 - q2:.2e} |" in text
     assert "surrogate/figures/surrogate.png" in text
 
 

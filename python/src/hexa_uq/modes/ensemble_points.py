@@ -26,6 +26,9 @@ METRICS = ("hold_offset_m", "peak_horizontal_error_m")  # final altitude error, 
 # The time histories: z - zbar and |(r - rbar)_xy| at every output instant.
 FIELDS = ("altitude_error_m", "horizontal_error_m")
 MAX_FAILURES_NAMED = 5
+# Vehicles per instance call by default: on the 2-core test machine 64 cost 37 ms of CPU per
+# mission, one chunk of 200 57 ms (docs/performance.md); the records of a smaller chunk stay in cache.
+DEFAULT_CHUNK = 64
 
 
 class EnsemblePoints:
@@ -42,7 +45,7 @@ class EnsemblePoints:
         self.settings = RunSettings("ensemble", SIGNALS, timing or Timing())
         if chunk is not None and chunk < 1:
             raise ValueError(f"the chunk must be at least 1 vehicle, not {chunk}")
-        self.chunk = chunk or default_chunk(self.settings)
+        self.chunk = chunk or min(DEFAULT_CHUNK, default_chunk(self.settings))
         self._runner = EnsembleRunner(self._archives, self.settings)
         self.runs = 0  # missions flown so far
 

@@ -32,10 +32,8 @@ def surrogate_figure(
         scatter.plot(x, y, ".", color="tab:blue", label=f"{len(x)} held-out runs")
         reach = [float(min(x.min(), y.min())), float(max(x.max(), y.max()))]
         scatter.plot(reach, reach, "-", color="tab:gray", lw=0.8, label="PCE = flown")
-        held = summary["held_out"]
-        scatter.set_title(
-            f"{summary['label']}: RMSE {held['relative_rmse']:.1e} std, Q2 {summary['leave_one_out']['q2']:.5f}"
-        )
+        held, loo = summary["held_out"], 1 - summary["leave_one_out"]["q2"]
+        scatter.set_title(f"{summary['label']}: held-out RMSE {held['relative_rmse']:.1e} std, 1 - Q2 {loo:.1e}")
         scatter.set_xlabel(f"flown ({unit})")
         scatter.set_ylabel(f"PCE ({unit})")
         scatter.legend(fontsize=8, loc="upper left")

@@ -24,14 +24,14 @@ def _runs(row: dict[str, Any], key: str) -> str:
 def error_table(result: dict[str, Any]) -> list[str]:
     """The expansions' leave-one-out and held-out errors."""
     lines = [
-        "| output | Q2 (leave-one-out) | held-out RMSE / std | held-out max abs / std | held-out std (m) "
+        "| output | 1 - Q2 (leave-one-out) | held-out RMSE / std | held-out max abs / std | held-out std (m) "
         "| PCE mean (m) |",
         "|---|---|---|---|---|---|",
     ]
     for summary in result["outputs"]:
         held = summary["held_out"]
         lines.append(
-            f"| {summary['label']} | {summary['leave_one_out']['q2']:.6f} | {held['relative_rmse']:.2e} | "
+            f"| {summary['label']} | {1 - summary['leave_one_out']['q2']:.2e} | {held['relative_rmse']:.2e} | "
             f"{held['relative_max_abs']:.2e} | {held['std']:.4g} | {summary['pce_mean']:.4g} |"
         )
     return lines

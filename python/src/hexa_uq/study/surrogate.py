@@ -217,7 +217,7 @@ def run_surrogate(
     for summary in outputs:
         held = summary["held_out"]
         say(
-            f"{summary['label']:>22}: Q2 (leave-one-out) {summary['leave_one_out']['q2']:.6f}, held-out RMSE "
+            f"{summary['label']:>22}: 1 - Q2 (leave-one-out) {1 - summary['leave_one_out']['q2']:.2e}, held-out RMSE "
             f"{held['relative_rmse']:.2e} std, max {held['relative_max_abs']:.2e} std"
         )
     return result
