@@ -226,3 +226,26 @@ def test_the_report_section_shows_the_surrogates_numbers(surrogate: Path) -> Non
 def test_a_design_too_small_for_the_degree_is_refused(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
     assert main(["surrogate", "--out", str(tmp_path), "--n", "9", "--degree", "3"]) == 2
     assert "10 terms" in capsys.readouterr().err
+
+
+def test_any_scipy_distribution_plugs_into_the_expansion() -> None:
+    """Normal T and triangular p (scipy.stats, as `--uncertain` gives them): on a linear
+    function the expansion's mean, variance and indices are the closed-form ones."""
+    from scipy import stats
+
+    inputs = [("T_amb", stats.norm(293.15, 5.0)), ("p_amb", stats.triang(0.3, loc=80000.0, scale=20000.0))]
+    distribution = input_distribution(inputs)
+    assert list(distribution.getDescription()) == ["T_amb", "p_amb"]
+    unit = np.random.default_rng(2).random((40, 2))
+    x = np.column_stack([frozen.ppf(unit[:, j]) for j, (_, frozen) in enumerate(inputs)])
+    b, c = -0.03, 4e-5  # m/K, m/Pa
+    y = 1.0 + b * x[:, 0] + c * x[:, 1]
+    result = chaos.fit(x, y, distribution, 2)
+    mean, variance = chaos.mean_and_variance(result)
+    parts = (b**2 * inputs[0][1].var(), c**2 * inputs[1][1].var())
+    assert mean == pytest.approx(1.0 + b * inputs[0][1].mean() + c * inputs[1][1].mean(), rel=1e-9)
+    assert variance == pytest.approx(sum(parts), rel=1e-6)
+    found = chaos.sobol_indices(result)
+    for j, part in enumerate(parts):
+        assert found["S1"][j] == pytest.approx(part / sum(parts), abs=1e-6)
+        assert found["ST"][j] == pytest.approx(part / sum(parts), abs=1e-6)

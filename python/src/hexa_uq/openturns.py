@@ -51,7 +51,7 @@ def ot_marginal(frozen: Any) -> Any:
         return ot.Uniform(float(low), float(high))
     if name == "norm":
         return ot.Normal(float(frozen.mean()), float(frozen.std()))
-    return ot.SciPyDistribution(frozen)
+    return ot.Distribution(ot.SciPyDistribution(frozen))
 
 
 def input_distribution(inputs: Sequence[UncertainInput] | None = None) -> Any:
