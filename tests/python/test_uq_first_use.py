@@ -38,7 +38,7 @@ def test_regression_every_help_works() -> None:
     top = hexa_uq("--help")
     assert top.returncode == 0, top.stderr
     commands = subcommands()
-    assert set(commands) == {"nominal", "mc", "sensitivity", "convergence", "report"}
+    assert set(commands) == {"nominal", "mc", "sensitivity", "convergence", "surrogate", "report"}
     for name in commands:
         assert name in top.stdout
     for name, sub in commands.items():
