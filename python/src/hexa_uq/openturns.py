@@ -87,8 +87,10 @@ def ensemble_function(
     input_names: Sequence[str] = INPUTS,
 ) -> Any:
     """An `ot.Function` R^2 -> R^2: (inputs in `input_names` order) -> (`METRICS`).
-    Flies on `points` (or a new `EnsemblePoints(fmu_dir, chunk)`); a point the
-    FMU refuses or whose mission fails raises, naming it."""
+    Flies on `points` (or a new `EnsemblePoints(fmu_dir, chunk)`, whose FMU
+    instance then lives as long as the function: pass your own in a `with`
+    block to free it when done); a point the FMU refuses or whose mission
+    fails raises, naming it."""
     import openturns as ot
 
     flyer = points if points is not None else EnsemblePoints(fmu_dir, chunk)
