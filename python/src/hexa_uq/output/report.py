@@ -78,6 +78,7 @@ def write_report(
     sensitivity: Path | None = None,
     convergence: Path | None = None,
     ambient_compare: Path | None = None,
+    surrogate: Path | None = None,
 ) -> Path:
     study = load(directory)
     s = study.summary
@@ -111,7 +112,7 @@ def write_report(
         paths["comparison"] = figures.controller_ambient_comparison(
             figure_dir / "fig17_controller_ambient_comparison.png", pair
         )
-    text = render(study, paths, other, nominal, sensitivity, convergence=convergence)
+    text = render(study, paths, other, nominal, sensitivity, convergence=convergence, surrogate=surrogate)
     if ambient_compare is not None:
         text += "\n".join(ambient_model_section(study, load(ambient_compare)))
     with atomic_write(directory / "report.md") as f:
@@ -127,6 +128,7 @@ def render(
     sensitivity: Path | None,
     *,
     convergence: Path | None = None,
+    surrogate: Path | None = None,
 ) -> str:
     s, d = study.summary, study.directory
     spread = s["spread_95"]
@@ -230,6 +232,8 @@ def render(
         lines += sensitivity_section(sensitivity, d)
     if convergence is not None:
         lines += convergence_section(convergence, d)
+    if surrogate is not None:
+        lines += surrogate_section(surrogate, d)
     lines += [
         "## Files",
         "",
@@ -367,3 +371,22 @@ def convergence_section(directory: Path, start: Path) -> list[str]:
         )
     lines += ["", f"![convergence]({_relative(directory / 'figures' / 'convergence.png', start)})", ""]
     return lines
+
+
+def surrogate_section(directory: Path, start: Path) -> list[str]:
+    """`hexa-uq surrogate`: the expansions' errors and their Sobol' indices beside Saltelli's."""
+    from .surrogate_text import error_table, index_table, runs_line
+
+    result = json.loads((directory / "surrogate.json").read_text())
+    return [
+        "## Polynomial-chaos surrogate (OpenTURNS)",
+        "",
+        runs_line(result),
+        "",
+        *error_table(result),
+        "",
+        *index_table(result),
+        "",
+        f"![surrogate]({_relative(directory / 'figures' / 'surrogate.png', start)})",
+        "",
+    ]
