@@ -22,7 +22,7 @@ import xarray as xr
 from fmpy import read_model_description
 
 from hexa_uq.cli import main
-from hexa_uq.flight import RunSettings
+from hexa_uq.flight import STUDY_OUTPUT_INTERVAL_S, RunSettings, Timing
 from hexa_uq.fmu.archive import CLOSED_LOOP, ENSEMBLE, archive, default_fmu_dir, fmu_path
 from hexa_uq.fmu.fmi3 import Fmu3
 from hexa_uq.fmu.status import status_of
@@ -40,9 +40,17 @@ N = 8
 
 
 def plan(
-    n: int, mode: str = "closed-loop", controller: str = "nominal", seed: int = 1, chunk: int | None = None
+    n: int,
+    mode: str = "closed-loop",
+    controller: str = "nominal",
+    seed: int = 1,
+    chunk: int | None = None,
+    *,
+    interval_s: float = 0.01,
 ) -> StudyPlan:
-    settings = RunSettings(mode, STUDY, step_s=0.001 if mode == "cosim" else 0.01, controller_ambient=controller)
+    """The study of `n` samples recorded every `interval_s` (0.01 s: every instant the FMUs give)."""
+    step = 0.001 if mode == "cosim" else interval_s
+    settings = RunSettings(mode, STUDY, Timing(output_interval_s=interval_s), step, controller_ambient=controller)
     source = {"sampler": "mc", "n": n, "seed": seed}
     return StudyPlan(settings, Design(tuple(draw("mc", n, seed, Box())), source), default_fmu_dir(), chunk)
 
@@ -345,7 +353,7 @@ def test_a_study_killed_part_way_resumes_and_flies_only_the_missing_samples(dask
     assert not list((out / "runs").glob(".*.tmp"))
     # The same results as a study that was never interrupted.
     reference = tmp_path / "uninterrupted"
-    fly(dask_client, reference, plan(n, seed=3))
+    fly(dask_client, reference, plan(n, seed=3, interval_s=STUDY_OUTPUT_INTERVAL_S))
     for name in ("statistics.csv", "samples.csv", "convergence.csv"):
         assert (out / name).read_text() == (reference / name).read_text(), name
 
@@ -408,7 +416,8 @@ def test_a_study_on_a_real_dask_cluster_equals_the_local_one(
     dask_cluster: str, closed_loop: StudyRun, tmp_path: Path
 ) -> None:
     out = tmp_path / "remote"
-    done = hexa_uq("mc", "--n", str(N), "--seed", "1", "--scheduler", dask_cluster, "--out", str(out), "--no-report")
+    args = ["--seed", "1", "--scheduler", dask_cluster, "--output-interval", "0.01", "--out", str(out), "--no-report"]
+    done = hexa_uq("mc", "--n", str(N), *args)
     assert done.returncode == 0, done.stderr
     header, remote = statistics(out)
     header_local, local = statistics(closed_loop.directory)

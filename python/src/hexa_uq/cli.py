@@ -11,7 +11,14 @@ from pathlib import Path
 from typing import Any
 
 from . import signals
-from .flight import CONTROLLER_MEASURED, CONTROLLER_NOMINAL, RunSettings
+from .flight import (
+    CONTROLLER_MEASURED,
+    CONTROLLER_NOMINAL,
+    DENSE_OUTPUT_INTERVAL_S,
+    STUDY_OUTPUT_INTERVAL_S,
+    RunSettings,
+    Timing,
+)
 from .fmu.archive import default_fmu_dir
 from .modes.cosim import RECOMMENDED_STEP_S, STABLE_STEP_LIMIT_S
 from .modes.ensemble import CHUNK_MEMORY_BYTES
@@ -23,8 +30,9 @@ from .study.ranges import check_box
 from .study.store import PlanMismatch
 from .study.workers import default_workers
 
-# The study's modules (Dask, xarray) are imported by the commands that need
-# them: the Dask worker processes a study spawns import this module first.
+# The study's modules (Dask, xarray, Zarr, matplotlib) are imported by the
+# commands that need them, and only when they do: `--help`, parsing and an
+# in-process study without `--store-signals all` never load Dask, xarray or Zarr.
 
 # Each option shared by several subcommands is declared once, in one of the
 # groups below; a subcommand declares only the options that are its own.
@@ -77,6 +85,31 @@ def add_cluster_options(parser: argparse.ArgumentParser, resumable: bool = True)
     )
 
 
+STORE_SIGNALS = ("none", "all")
+
+
+def add_record_options(parser: argparse.ArgumentParser, store: bool = True) -> None:
+    """What a study records and keeps: --output-interval and (a resumable study) --store-signals."""
+    parser.add_argument(
+        "--output-interval",
+        type=float,
+        default=STUDY_OUTPUT_INTERVAL_S,
+        metavar="S",
+        help=f"seconds between the recorded instants of every sample: the statistics, bands, figures and stored "
+        f"histories are at these instants (default %(default)s; {DENSE_OUTPUT_INTERVAL_S} records every "
+        f"instant the FMUs output). A whole multiple of {DENSE_OUTPUT_INTERVAL_S} s that divides 150 s.",
+    )
+    if store:
+        parser.add_argument(
+            "--store-signals",
+            choices=STORE_SIGNALS,
+            default="none",
+            help="none: keep each sample's history in its runs/ file only (what resuming needs); all: also write "
+            "every signal of every successful sample to histories.zarr (xarray), the runs/ files then keep only "
+            "their metadata (default %(default)s)",
+        )
+
+
 def add_seed_option(parser: argparse.ArgumentParser, help: str | None = None) -> None:
     """--seed: what makes a drawn design reproducible."""
     parser.add_argument("--seed", type=int, default=1, help=help)
@@ -98,6 +131,7 @@ def parser() -> argparse.ArgumentParser:
     mc = commands.add_parser("mc", help="Monte Carlo over ambient temperature and pressure (the paper's Section 5)")
     add_flight_options(mc)
     add_cluster_options(mc)
+    add_record_options(mc)
     mc.add_argument("--n", type=int, default=100, help="number of samples (default 100)")
     add_seed_option(mc, help="random seed (default 1)")
     mc.add_argument(
@@ -114,6 +148,7 @@ def parser() -> argparse.ArgumentParser:
     )
     add_flight_options(sensitivity)
     add_cluster_options(sensitivity)
+    add_record_options(sensitivity)
     sensitivity.add_argument("--base", type=int, default=64, help="base samples N (runs: N (2 + 2)), default 64")
     add_seed_option(sensitivity)
     add_box_options(sensitivity)
@@ -125,6 +160,7 @@ def parser() -> argparse.ArgumentParser:
     )
     add_flight_options(convergence)
     add_cluster_options(convergence, resumable=False)
+    add_record_options(convergence, store=False)
     convergence.set_defaults(mode="ensemble")
     convergence.add_argument("--n", type=int, default=10_000, help="Monte Carlo samples (default 10000)")
     convergence.add_argument("--base", type=int, default=2048, help="Saltelli base N, a power of 2 (default 2048)")
@@ -147,20 +183,29 @@ def fmu_dir(args: argparse.Namespace) -> Path:
 
 
 def settings_from(args: argparse.Namespace, signal_names: tuple[str, ...]) -> RunSettings:
-    step = args.step if args.mode == "cosim" else 0.01
-    return RunSettings(mode=args.mode, signals=signal_names, step_s=step, controller_ambient=args.controller_ambient)
+    """The run settings of the command: its output interval (the nominal
+    mission: every 0.01 s), the communication step (closed loop and ensemble:
+    the output interval, the FMU steps internally)."""
+    interval = getattr(args, "output_interval", DENSE_OUTPUT_INTERVAL_S)
+    timing = Timing(output_interval_s=interval)
+    step = args.step if args.mode == "cosim" else interval
+    return RunSettings(args.mode, signal_names, timing, step_s=step, controller_ambient=args.controller_ambient)
 
 
-def client_factory(args: argparse.Namespace) -> Callable[[], AbstractContextManager[Any]]:
-    """Dask, unless the ensemble mode runs on this machine alone: its FMU
-    spreads the vehicles over the cores itself, so it flies in this process
-    (no cluster to start) unless --workers or --scheduler asks for Dask."""
-    from .study.cluster import connect
+def client_factory(args: argparse.Namespace, samples: int) -> Callable[[], AbstractContextManager[Any]]:
+    """A Dask client, or None (fly in this process) where a LocalCluster
+    would cost more than it saves (`study.cluster.in_process`: one worker, a
+    small study, the ensemble unless --workers asks for Dask); --scheduler
+    always uses its cluster."""
+    from .study.cluster import InProcess, connect, in_process
 
     if args.workers is not None and args.workers < 1:
         raise ValueError("--workers must be at least 1")
-    if args.mode == "ensemble" and args.workers is None and args.scheduler is None:
-        return partial(nullcontext, None)
+    workers = args.workers if args.workers is not None else default_workers()
+    if in_process(args.mode, samples, workers, args.scheduler, args.workers is not None):
+        # The ensemble's FMU spreads each chunk over the cores itself: its chunks fly one after another.
+        threads = 1 if MODES[args.mode].chunked else workers
+        return partial(nullcontext, InProcess(threads))
     return partial(connect, args.workers, args.scheduler)
 
 
@@ -183,7 +228,8 @@ def run_mc(args: argparse.Namespace) -> None:
         source["p_range_Pa"] = args.p_range
         design = Design(tuple(draw(args.sampler, args.n, args.seed, box)), source)
     plan = StudyPlan(settings_from(args, signals.STUDY), design, fmu_dir(args), args.chunk)
-    run = run_study(plan, args.out, client_factory(args), restart=args.restart)
+    clients = client_factory(args, len(design.samples))
+    run = run_study(plan, args.out, clients, restart=args.restart, histories=args.store_signals == "all")
     summary = run.results.summary
     print(
         f"{summary['succeeded']} of {summary['samples']} samples succeeded ({summary['excluded']} excluded); "
@@ -206,7 +252,7 @@ def run_convergence_command(args: argparse.Namespace) -> None:
     summary = run_convergence(
         args.out,
         settings_from(args, signals.STUDY),
-        client_factory(args),
+        client_factory(args, args.n + 4 * args.base),
         fmu_dir=fmu_dir(args),
         box=checked_box(args),
         n=args.n,
@@ -237,13 +283,14 @@ def main(argv: Sequence[str] | None = None) -> int:
             run_sensitivity(
                 args.out,
                 settings_from(args, signals.STUDY),
-                client_factory(args),
+                client_factory(args, 4 * args.base),
                 box=checked_box(args),
                 base=args.base,
                 seed=args.seed,
                 fmu_dir=fmu_dir(args),
                 restart=args.restart,
                 chunk=args.chunk,
+                histories=args.store_signals == "all",
             )
         elif args.command == "convergence":
             run_convergence_command(args)

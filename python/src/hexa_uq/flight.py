@@ -3,6 +3,7 @@ settings of the run, and the recorded time history or the reason it failed."""
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -36,6 +37,17 @@ class Sample:
     ambient: Ambient
 
 
+# The finest output grid, the FMUs' default interval (s): a study's interval is
+# a whole multiple of it, so its instants are instants of the dense record.
+DENSE_OUTPUT_INTERVAL_S = 0.01
+# A study's default output interval (s): the instants its statistics, bands,
+# figures and stored histories are at. Every 10th instant of the dense record:
+# the FMUs fly the same bits whatever the communication step, so the bands and
+# hold offsets equal the dense ones at these instants; the peak horizontal
+# error and the integrals (61)-(62) are taken over these instants.
+STUDY_OUTPUT_INTERVAL_S = 0.1
+
+
 @dataclass(frozen=True)
 class Timing:
     """The output grid: every `output_interval_s` from 0 to `stop_s`."""
@@ -49,6 +61,23 @@ class Timing:
 
     def times(self) -> NDArray[np.float64]:
         return np.arange(self.outputs, dtype=np.float64) * self.output_interval_s
+
+    def check(self) -> None:
+        """Refuse (ValueError) an interval that is not a whole multiple of the
+        dense 0.01 s or does not divide the mission's duration: the record
+        would miss its end (the hold offset at t_f) or the dense instants."""
+        interval = self.output_interval_s
+        per_dense = round(interval / DENSE_OUTPUT_INTERVAL_S) if math.isfinite(interval) else 0
+        steps = round(self.stop_s / interval) if per_dense >= 1 else 0
+        if (
+            per_dense < 1
+            or abs(per_dense * DENSE_OUTPUT_INTERVAL_S - interval) > 1e-12
+            or abs(steps * interval - self.stop_s) > 1e-9
+        ):
+            raise ValueError(
+                f"--output-interval must be a whole multiple of {DENSE_OUTPUT_INTERVAL_S} s that divides the "
+                f"{self.stop_s:g} s mission, not {interval!r}"
+            )
 
 
 @dataclass(frozen=True)

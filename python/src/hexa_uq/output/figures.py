@@ -12,6 +12,7 @@ from typing import Any
 import matplotlib
 
 matplotlib.use("Agg")
+import matplotlib.image
 import matplotlib.pyplot as plt
 import numpy as np
 from matplotlib.axes import Axes
@@ -57,8 +58,15 @@ WIDTH_UNITS = {"m": ("cm", 100.0)}
 
 
 def _save(fig: Figure, path: Path) -> Path:
+    """Draw the figure once at `DPI` (its constrained layout is worked out in
+    that draw) and write the rendered pixels as a PNG. `savefig` would draw a
+    figure with a layout engine twice: once for the layout, once to print."""
     path.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(path, dpi=DPI)
+    fig.set_dpi(DPI)
+    canvas = fig.canvas
+    canvas.draw()
+    pixels = np.asarray(canvas.buffer_rgba())  # type: ignore[attr-defined]
+    matplotlib.image.imsave(path, pixels, format="png", dpi=DPI)
     plt.close(fig)
     return path
 

@@ -1,7 +1,7 @@
 """A finished study's output files, from its results:
 
 samples.csv      one row per sample: ambient, status, message, metrics
-histories.zarr   the successful samples' time histories (xarray, Zarr)
+histories.zarr   the successful samples' time histories (xarray, Zarr), if asked for
 statistics.csv   mean and 95 % band of each signal at every output instant
 convergence.csv  delta_p (61) and delta_a (62) against n_s
 summary.json     counts, excluded samples, spreads, hold offsets
@@ -16,8 +16,6 @@ from collections.abc import Mapping
 from pathlib import Path
 
 import numpy as np
-import xarray as xr
-from zarr.codecs import BloscCodec
 
 from ..analysis.metrics import METRIC_NAMES
 from ..analysis.results import StudyResults
@@ -70,7 +68,11 @@ def write_statistics_csv(path: Path, results: StudyResults) -> None:
 
 def write_histories(path: Path, settings: RunSettings, results: StudyResults, units: Mapping[str, str]) -> None:
     """The ensemble as an xarray Dataset in Zarr: one variable per signal (the
-    FMU's name and unit), dims (sample, time); written beside, then moved in."""
+    FMU's name and unit), dims (sample, time); written beside, then moved in.
+    xarray and Zarr are imported here alone: a study without it never loads them."""
+    import xarray as xr
+    from zarr.codecs import BloscCodec
+
     ok = [f for f in results.flights if f.ok and f.history is not None]
     # `assemble` stacked them already (the same flights, in the same order).
     stacked = (

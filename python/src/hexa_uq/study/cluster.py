@@ -1,103 +1,72 @@
-"""Flying samples on Dask. A worker plugin carries the FMU archives to each
-worker (no shared file system needed), extracts them once there, and keeps a
-pool of runners per run settings that fly one task after another: a sample,
-or for a chunked mode (the ensemble) a chunk of samples. Without a client
-the same plugin flies the chunks in this process."""
+"""Where a study's samples fly: in this process, or on a Dask cluster.
+Without a client (None, or `InProcess`) the chunks fly here on one
+`RunnerPool`, on as many threads as `InProcess.threads` (each thread its own
+FMU instance: ctypes releases the GIL during an FMI call, and the FMUs keep
+no global state); with a client, `dask_cluster` carries the pool to every
+worker. Dask is imported only then (`hexa-uq --help` and an in-process study
+never load it). Either way each sample is flown alone from its own start
+values, so the results are the same bits.
+
+The rule for the command line (`in_process`): threads in this process
+parallelise as well as a LocalCluster's workers on one machine, without its
+start and stop (about `CLUSTER_COST_S` of wall time, and about a second of
+CPU per worker to import Dask and the package). What a cluster adds is
+isolation: a worker that crashes (a fault in a native FMU) is replaced and
+its samples are recorded as failed, where in this process the study stops
+(and resumes when re-run). A study flies on Dask when that isolation costs
+less than `ISOLATION_SHARE` of its flying, when `--scheduler` names a
+cluster, or when `--workers N` with N > 1 asks for one; else in this process.
+The ensemble always flies here unless asked: its FMU spreads its vehicles
+over the cores itself."""
 
 from __future__ import annotations
 
-import hashlib
-import logging
-import queue
-import shutil
-import tempfile
-import threading
-import time
 from collections.abc import Callable, Iterator, Mapping, Sequence
-from contextlib import contextmanager
+from concurrent.futures import ThreadPoolExecutor, as_completed
+from contextlib import AbstractContextManager
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any, TypeVar, cast
+from typing import Any, TypeVar
 
-from distributed import Client, LocalCluster, WorkerPlugin, as_completed, get_worker
-from distributed.scheduler import KilledWorker
-
-from ..flight import FAILED, Flight, RunSettings, Sample
-from ..fmu.archive import FmuArchive
-from ..modes.mode import SampleRunner
-from ..modes.registry import MODES, fly_chunk
+from ..flight import Flight, RunSettings, Sample
+from ..modes.registry import MODES
+from .runner_pool import PLUGIN_PREFIX, RunnerPool, pool_for
 from .store import encode
-from .workers import default_workers
 
-PLUGIN_PREFIX = "hexa-uq-fmus-"
+__all__ = ["PLUGIN_PREFIX", "InProcess", "Landed", "chunks", "connect", "fly", "in_process", "landed", "workers_of"]
+
 T = TypeVar("T")
 
+# Wall time a LocalCluster of two workers takes to start and stop on a 2-core
+# machine (the scheduler, two worker processes that each import the package
+# and Dask), and the CPU time of one closed-loop or co-simulation sample at a
+# 0.1 s output interval: the figures of the break-even in `in_process`.
+CLUSTER_COST_S = 3.0
+SAMPLE_COST_S = 0.06
+ISOLATION_SHARE = 0.05
 
-class FmuPlugin(WorkerPlugin):
-    """The FMU archives (bytes, by model identifier) on a worker, and the
-    runners that fly on them. A worker thread borrows a runner for one sample."""
 
-    idempotent = True
+def in_process(mode: str, samples: int, workers: int, scheduler: str | None, workers_given: bool) -> bool:
+    """Whether a study of `samples` samples in `mode` flies in this process
+    (on `workers` threads) rather than on a cluster (see the module's rule)."""
+    if scheduler is not None:
+        return False
+    if workers <= 1:
+        return True
+    if workers_given:
+        return False
+    if MODES[mode].chunked:
+        return True
+    flying_s = samples * SAMPLE_COST_S / workers
+    return ISOLATION_SHARE * flying_s < CLUSTER_COST_S
 
-    def __init__(self, archives: Mapping[str, bytes], beside: Mapping[str, bytes]) -> None:
-        self.archives = dict(archives)
-        # Files that live beside the FMUs (the pair's connections.json).
-        self.beside = dict(beside)
-        digest = hashlib.sha256()
-        for name, content in sorted(self.archives.items()) + sorted(self.beside.items()):
-            digest.update(name.encode() + content)
-        self.name = PLUGIN_PREFIX + digest.hexdigest()[:16]
 
-    def setup(self, worker: Any = None) -> None:
-        self._directory = tempfile.mkdtemp(prefix="hexa-uq-worker-")
-        for name, content in self.beside.items():
-            (Path(self._directory) / name).write_bytes(content)
-        self._fmus: dict[str, FmuArchive] = {}
-        for model, content in self.archives.items():
-            path = Path(self._directory) / f"{model}.fmu"
-            path.write_bytes(content)
-            self._fmus[model] = FmuArchive(path)
-        self._idle: dict[RunSettings, queue.SimpleQueue[SampleRunner]] = {}
-        self._lock = threading.Lock()
-        self._all: list[SampleRunner] = []
+@dataclass(frozen=True)
+class InProcess:
+    """No cluster: fly in this process, on `threads` threads (1: one sample
+    or chunk after another, in this thread)."""
 
-    def _borrow(self, settings: RunSettings) -> SampleRunner:
-        with self._lock:
-            idle = self._idle.setdefault(settings, queue.SimpleQueue())
-        try:
-            return idle.get_nowait()
-        except queue.Empty:
-            runner = MODES[settings.mode].runner(self._fmus, settings)
-            with self._lock:
-                self._all.append(runner)
-            return runner
-
-    def counts(self) -> dict[str, int]:
-        """FMU archives extracted and runners built on this worker (reuse shows as small numbers)."""
-        return {"archives": len(self._fmus), "runners": len(self._all)}
-
-    def fly(self, settings: RunSettings, samples: Sequence[Sample]) -> list[Flight]:
-        """Fly a chunk of samples (one, unless the mode is chunked) on a borrowed runner."""
-        runner = self._borrow(settings)
-        started = time.perf_counter()
-        try:
-            flights = fly_chunk(runner, samples)
-        except Exception as e:  # a bug here must not end the study: record it
-            flights = [Flight(sample, FAILED, f"{type(e).__name__}: {e}") for sample in samples]
-        finally:
-            self._idle[settings].put(runner)
-        share = (time.perf_counter() - started) / max(1, len(samples))
-        landed_at = time.time()
-        for flight in flights:
-            flight.elapsed_s, flight.flown_at_s = share, landed_at
-        return flights
-
-    def teardown(self, worker: Any = None) -> None:
-        for runner in self._all:
-            runner.close()
-        for fmu in self._fmus.values():
-            fmu.close()
-        shutil.rmtree(self._directory, ignore_errors=True)
+    threads: int = 1
 
 
 @dataclass(frozen=True)
@@ -115,15 +84,6 @@ def landed(flight: Flight) -> Landed:
     return Landed(flight.sample, flight.status, encode(flight))
 
 
-def fly_on_worker(
-    plugin_name: str, settings: RunSettings, samples: Sequence[Sample], finish: Callable[[Flight], T]
-) -> list[T]:
-    """The Dask task: fly a chunk of samples with the worker's runner pool and
-    reduce each flight there with `finish` (a module-level function: it is pickled)."""
-    plugin = cast(FmuPlugin, get_worker().plugins[plugin_name])
-    return [finish(flight) for flight in plugin.fly(settings, samples)]
-
-
 def chunks(samples: Sequence[Sample], size: int) -> list[Sequence[Sample]]:
     """`samples` in consecutive chunks of `size` (the last may be shorter)."""
     if size < 1:
@@ -131,38 +91,27 @@ def chunks(samples: Sequence[Sample], size: int) -> list[Sequence[Sample]]:
     return [samples[k : k + size] for k in range(0, len(samples), size)]
 
 
-@contextmanager
-def connect(workers: int | None, scheduler: str | None) -> Iterator[Client]:
-    """A client of the cluster at `scheduler`, or of a new LocalCluster with
-    `workers` single-threaded worker processes."""
-    if scheduler is not None:
-        with Client(scheduler) as client:
-            yield client
-        return
-    with (
-        LocalCluster(
-            n_workers=workers or default_workers(),
-            threads_per_worker=1,
-            processes=True,
-            host="127.0.0.1",
-            # The scheduler's HTTP server starts even without a dashboard; a
-            # free port keeps two studies (or another Dask user) from clashing on 8787.
-            dashboard_address="127.0.0.1:0",
-            silence_logs=logging.ERROR,
-        ) as cluster,
-        Client(cluster) as client,
-    ):
-        yield client
+def connect(workers: int | None, scheduler: str | None) -> AbstractContextManager[Any]:
+    """A Dask client (a context manager) of the cluster at `scheduler`, or of
+    a new LocalCluster with `workers` single-threaded worker processes."""
+    from .dask_cluster import connect as dask_connect
+
+    return dask_connect(workers, scheduler)
 
 
-def plugin_for(fmus: Mapping[str, Path]) -> FmuPlugin:
-    directories = {path.parent for path in fmus.values()}
-    beside = {p.name: p.read_bytes() for d in directories for p in [d / "connections.json"] if p.exists()}
-    return FmuPlugin({model: path.read_bytes() for model, path in fmus.items()}, beside)
+def workers_of(client: Any) -> int:
+    """Worker processes of the client's cluster; in this process, its threads (no client: 1)."""
+    if client is None:
+        return 1
+    if isinstance(client, InProcess):
+        return max(1, client.threads)
+    from .dask_cluster import workers_of as cluster_workers
+
+    return cluster_workers(client)
 
 
 def fly(
-    client: Client | None,
+    client: Any,
     fmus: Mapping[str, Path],
     settings: RunSettings,
     samples: Sequence[Sample],
@@ -172,35 +121,42 @@ def fly(
 ) -> Iterator[T]:
     """Fly `samples` in chunks of `chunk` on the cluster (in this process if
     `client` is None); yield each flight, reduced by `finish`, as it lands."""
-    plugin = plugin_for(fmus)
-    if client is None:
-        yield from fly_here(plugin, settings, chunks(samples, chunk), finish)
+    pool = pool_for(fmus)
+    if client is None or isinstance(client, InProcess):
+        threads = client.threads if client is not None else 1
+        yield from fly_here(pool, settings, chunks(samples, chunk), finish, threads)
         return
-    client.register_plugin(plugin, name=plugin.name)
-    futures = {
-        client.submit(fly_on_worker, plugin.name, settings, part, finish, pure=False): part
-        for part in chunks(samples, chunk)
-    }
-    for future in as_completed(futures):
-        try:
-            done: list[T] = future.result()
-        except KilledWorker as e:
-            lost = [Flight(s, FAILED, f"every worker that flew this sample died ({e})") for s in futures[future]]
-            for flight in lost:
-                flight.flown_at_s = time.time()
-            done = [finish(flight) for flight in lost]
-        future.release()
-        yield from done
+    from .dask_cluster import fly_on_cluster
+
+    yield from fly_on_cluster(client, pool, settings, chunks(samples, chunk), finish)
 
 
 def fly_here(
-    plugin: FmuPlugin, settings: RunSettings, parts: Sequence[Sequence[Sample]], finish: Callable[[Flight], T]
+    pool: RunnerPool,
+    settings: RunSettings,
+    parts: Sequence[Sequence[Sample]],
+    finish: Callable[[Flight], T],
+    threads: int = 1,
 ) -> Iterator[T]:
-    """The chunks flown one after another in this process (the ensemble FMU
-    spreads each over the cores itself)."""
-    plugin.setup()
+    """The chunks flown in this process: one after another, or on `threads`
+    threads, each chunk's flights reduced by `finish` on its thread; yielded as they land."""
+
+    def task(part: Sequence[Sample]) -> list[T]:
+        return [finish(flight) for flight in pool.fly(settings, part)]
+
+    pool.setup()
     try:
-        for part in parts:
-            yield from (finish(flight) for flight in plugin.fly(settings, part))
+        if threads <= 1 or len(parts) <= 1:
+            for part in parts:
+                yield from task(part)
+            return
+        with ThreadPoolExecutor(max_workers=threads, thread_name_prefix="hexa-uq-flight") as executor:
+            futures = [executor.submit(task, part) for part in parts]
+            try:
+                for future in as_completed(futures):
+                    yield from future.result()
+            finally:
+                for future in futures:
+                    future.cancel()
     finally:
-        plugin.teardown()
+        pool.teardown()

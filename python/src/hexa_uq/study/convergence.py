@@ -48,8 +48,8 @@ from ..output.atomic import atomic_write
 from ..samplers.box import Box
 from ..samplers.registry import draw
 from ..signals import POSITION, REFERENCE
-from .cluster import fly
-from .pipeline import check_settings, chunk_size, workers_of
+from .cluster import fly, workers_of
+from .pipeline import check_settings, chunk_size
 
 SIGNALS = (*POSITION, *REFERENCE)  # all a mission's two numbers need
 

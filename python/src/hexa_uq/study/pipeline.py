@@ -1,6 +1,6 @@
 """A study from plan to output files: check the settings, start or resume
-the directory, fly the missing samples on Dask (each saved the moment it
-lands), then compute and write the statistics."""
+the directory, fly the missing samples in this process or on Dask (each
+saved the moment it lands), then compute and write the statistics."""
 
 from __future__ import annotations
 
@@ -13,9 +13,6 @@ from dataclasses import asdict, dataclass
 from pathlib import Path
 from typing import Any
 
-from distributed import Client
-from tqdm import tqdm
-
 from ..analysis.results import StudyResults, assemble
 from ..flight import CONTROLLER_MEASURED, CONTROLLER_NOMINAL, RunSettings, Sample
 from ..fmu.archive import FmuArchive, fmu_path
@@ -24,7 +21,7 @@ from ..modes.ensemble import MEASURED_REFUSAL, default_chunk
 from ..modes.registry import MODES
 from ..output import files as output_files
 from ..output.atomic import atomic_write
-from .cluster import fly
+from .cluster import fly, workers_of
 from .cluster import landed as encoded
 from .design import Design
 from .ranges import check_samples, descriptions_of
@@ -50,6 +47,7 @@ def check_settings(settings: RunSettings) -> None:
         raise ValueError(f"--controller-ambient must be {CONTROLLER_NOMINAL} or {CONTROLLER_MEASURED}")
     if settings.mode == "ensemble" and settings.controller_ambient == CONTROLLER_MEASURED:
         raise ValueError(MEASURED_REFUSAL)
+    settings.timing.check()
     if settings.mode == "cosim":
         if not (math.isfinite(settings.step_s) and settings.step_s > 0.0):
             raise ValueError(f"--step must be a positive number of seconds, not {settings.step_s}")
@@ -108,11 +106,14 @@ def run_study(
     client_factory: Callable[[], Any],
     *,
     restart: bool = False,
+    histories: bool = True,
     say: Callable[[str], None] = print,
 ) -> StudyRun:
     """Fly what `directory` lacks of `plan` on the client `client_factory()`
     gives (a context manager; a client of None flies in this process), then
-    write the outputs."""
+    write the outputs. With `histories`, every successful sample's time
+    history also goes to `histories.zarr` (and leaves the sample files);
+    without, the sample files keep them and no Zarr store is written."""
     check_settings(plan.settings)
     check_memory(plan.settings, len(plan.design.samples))
     files = plan.fmu_files()
@@ -147,8 +148,10 @@ def run_study(
     clock.lap("statistics_s")
     # The ensemble is written once, when the last sample is in; then it alone holds the histories.
     units = units_of(fmus, plan.settings.signals)
-    output_files.write(directory, plan.settings, results, units, ensemble=not store.loaded_from_ensemble)
-    store.compact(flights)
+    write_ensemble = histories and not store.loaded_from_ensemble
+    output_files.write(directory, plan.settings, results, units, ensemble=write_ensemble)
+    if write_ensemble:
+        store.compact(flights)
     clock.lap("writing_s")
     for fmu in fmus.values():
         fmu.close()
@@ -176,10 +179,6 @@ class Stopwatch:
         return time.perf_counter() - self._start
 
 
-def workers_of(client: Client | None) -> int:
-    return 1 if client is None else max(1, len(client.scheduler_info()["workers"]))
-
-
 def chunk_size(settings: RunSettings, samples: int, workers: int, requested: int | None = None) -> int:
     """Samples per task: 1 unless the mode is chunked; then `requested`, or
     the samples spread evenly over the workers within the memory bound of a chunk."""
@@ -193,8 +192,10 @@ def chunk_size(settings: RunSettings, samples: int, workers: int, requested: int
 
 
 def fly_and_save(
-    client: Client | None, plan: StudyPlan, files: dict[str, Path], todo: Sequence[Sample], store: StudyStore
+    client: Any, plan: StudyPlan, files: dict[str, Path], todo: Sequence[Sample], store: StudyStore
 ) -> None:
+    from tqdm import tqdm
+
     chunk = chunk_size(plan.settings, len(todo), workers_of(client), plan.chunk)
     # tqdm shows samples done, rate and ETA on a terminal and stays quiet elsewhere.
     with tqdm(total=len(todo), unit="sample", disable=None, desc="flying") as bar:

@@ -38,13 +38,14 @@ def run_sensitivity(
     fmu_dir: Path,
     restart: bool = False,
     chunk: int | None = None,
+    histories: bool = True,
 ) -> list[dict[str, Any]]:
     """Fly the Saltelli design in `out` (a resumable study) and write
     sensitivity.csv, sensitivity.json and figures/sobol_indices.png."""
     samples = saltelli_samples(box, base, seed)
     source = {"saltelli_base": base, "seed": seed, "T_range_K": box.temperature_k, "p_range_Pa": box.pressure_pa}
     plan = StudyPlan(settings, Design(tuple(samples), source), fmu_dir, chunk)
-    run = run_study(plan, out, client_factory, restart=restart)
+    run = run_study(plan, out, client_factory, restart=restart, histories=histories)
     failed = [f.sample.index for f in run.results.flights if not f.ok]
     if failed:
         raise ValueError(f"Sobol' indices need every sample of the design; samples {failed} failed")

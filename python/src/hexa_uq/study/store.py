@@ -4,7 +4,7 @@ interrupted study loses nothing and a re-run flies only what is missing.
 
     DIR/study.json        the plan: settings, design, FMU fingerprints
     DIR/runs/00000042.npz sample 42: ambient, status, message, time history
-    DIR/histories.zarr    the ensemble, written once every sample is in
+    DIR/histories.zarr    the ensemble, written once every sample is in (if asked for)
 
 Once the ensemble holds the histories, `compact` drops them from the sample
 files (which then only say "in the ensemble"), so a finished study keeps one
@@ -17,11 +17,11 @@ import io
 import json
 import shutil
 from collections.abc import Sequence
+from functools import cache
 from pathlib import Path
 from typing import Any
 
 import numpy as np
-from numcodecs import Blosc
 from numpy.typing import NDArray
 
 from ..flight import Ambient, Flight, Sample
@@ -29,8 +29,17 @@ from ..output.atomic import atomic_write
 
 PLAN_FILE = "study.json"
 ENSEMBLE = "histories.zarr"
-# Blosc (zstd, byte shuffle): lossless and fast; the shuffle lines up the bytes of neighbouring values.
-_CODEC = Blosc(cname="zstd", clevel=3, shuffle=Blosc.SHUFFLE)
+
+
+@cache
+def _codec() -> Any:
+    """Blosc (zstd, byte shuffle): lossless and fast; the shuffle lines up the
+    bytes of neighbouring values. numcodecs is imported on first use (not by `hexa-uq --help`)."""
+    from numcodecs import Blosc
+
+    return Blosc(cname="zstd", clevel=3, shuffle=Blosc.SHUFFLE)
+
+
 RUNS_DIR = "runs"
 
 
@@ -142,7 +151,7 @@ def encode(flight: Flight) -> bytes:
         status=flight.status,
         message=flight.message,
         shape=np.array(history.shape),
-        history=np.frombuffer(_CODEC.encode(np.ascontiguousarray(history.T)), dtype=np.uint8),
+        history=np.frombuffer(_codec().encode(np.ascontiguousarray(history.T)), dtype=np.uint8),
         elapsed_s=flight.elapsed_s,
         flown_at_s=flight.flown_at_s,
     )
@@ -155,7 +164,7 @@ def decode(payload: bytes) -> Flight:
         shape = tuple(int(n) for n in data["shape"])
         history = None
         if shape[0] > 0:
-            flat = np.frombuffer(_CODEC.decode(data["history"].tobytes()), dtype=np.float64)
+            flat = np.frombuffer(_codec().decode(data["history"].tobytes()), dtype=np.float64)
             history = np.ascontiguousarray(flat.reshape(shape[::-1]).T)
         timing = float(data["elapsed_s"]), float(data["flown_at_s"])
         return Flight(sample, str(data["status"]), str(data["message"]), history, *timing)
