@@ -33,7 +33,19 @@ from ..modes.registry import MODES
 from .runner_pool import PLUGIN_PREFIX, RunnerPool, pool_for
 from .store import encode
 
-__all__ = ["PLUGIN_PREFIX", "InProcess", "Landed", "chunks", "connect", "fly", "in_process", "landed", "workers_of"]
+__all__ = [
+    "PLUGIN_PREFIX",
+    "InProcess",
+    "Landed",
+    "chunks",
+    "connect",
+    "fly",
+    "in_process",
+    "is_cluster",
+    "landed",
+    "landed_here",
+    "workers_of",
+]
 
 T = TypeVar("T")
 
@@ -77,11 +89,22 @@ class Landed:
     sample: Sample
     status: str
     payload: bytes
+    flight: Flight | None = None  # flown in this process: the flight itself, so it need not be read back
 
 
 def landed(flight: Flight) -> Landed:
-    """What a study keeps of a flight (the default `finish`)."""
+    """What a study keeps of a flight flown on a cluster (the default `finish`)."""
     return Landed(flight.sample, flight.status, encode(flight))
+
+
+def landed_here(flight: Flight) -> Landed:
+    """What a study keeps of a flight flown in this process: the encoded file and the flight."""
+    return Landed(flight.sample, flight.status, encode(flight), flight)
+
+
+def is_cluster(client: Any) -> bool:
+    """Whether `client` is a Dask client (not None, not `InProcess`)."""
+    return client is not None and not isinstance(client, InProcess)
 
 
 def chunks(samples: Sequence[Sample], size: int) -> list[Sequence[Sample]]:
@@ -122,8 +145,8 @@ def fly(
     """Fly `samples` in chunks of `chunk` on the cluster (in this process if
     `client` is None); yield each flight, reduced by `finish`, as it lands."""
     pool = pool_for(fmus)
-    if client is None or isinstance(client, InProcess):
-        threads = client.threads if client is not None else 1
+    if not is_cluster(client):
+        threads = client.threads if isinstance(client, InProcess) else 1
         yield from fly_here(pool, settings, chunks(samples, chunk), finish, threads)
         return
     from .dask_cluster import fly_on_cluster

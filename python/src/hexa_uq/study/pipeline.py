@@ -14,15 +14,14 @@ from pathlib import Path
 from typing import Any
 
 from ..analysis.results import StudyResults, assemble
-from ..flight import CONTROLLER_MEASURED, CONTROLLER_NOMINAL, RunSettings, Sample
+from ..flight import CONTROLLER_MEASURED, CONTROLLER_NOMINAL, Flight, RunSettings, Sample
 from ..fmu.archive import FmuArchive, fmu_path
 from ..modes.cosim import RECOMMENDED_STEP_S, STABLE_STEP_LIMIT_S, steps_per_output
 from ..modes.ensemble import MEASURED_REFUSAL, default_chunk
 from ..modes.registry import MODES
 from ..output import files as output_files
 from ..output.atomic import atomic_write
-from .cluster import fly, workers_of
-from .cluster import landed as encoded
+from .cluster import Landed, fly, is_cluster, landed, landed_here, workers_of
 from .design import Design
 from .ranges import check_samples, descriptions_of
 from .store import StudyStore
@@ -128,14 +127,15 @@ def run_study(
     todo = [s for s in plan.design.samples if s.index not in done]
     say(f"{directory}: {notice}; {len(plan.design.samples) - len(todo)} samples on disk, flying {len(todo)}")
     clock = Stopwatch()
+    flown_here: dict[int, Flight] = {}
     if todo:
         with client_factory() as client:
             clock.lap("cluster_start_s")
-            fly_and_save(client, plan, files, todo, store)
+            flown_here = fly_and_save(client, plan, files, todo, store)
             clock.lap("flying_s")
         clock.lap("cluster_stop_s")
     elapsed = clock.total()
-    flights = store.load_all(plan.design.samples)
+    flights = store.load_all(plan.design.samples, flown_here)
     clock.lap("loading_s")
     offsets = MODES[plan.settings.mode].offsets(fmus)
     extra = {
@@ -193,15 +193,22 @@ def chunk_size(settings: RunSettings, samples: int, workers: int, requested: int
 
 def fly_and_save(
     client: Any, plan: StudyPlan, files: dict[str, Path], todo: Sequence[Sample], store: StudyStore
-) -> None:
+) -> dict[int, Flight]:
+    """Fly `todo`, saving each sample's file as it lands. Returns the flights
+    flown in this process by index (a cluster's come back as their files only)."""
     from tqdm import tqdm
 
     chunk = chunk_size(plan.settings, len(todo), workers_of(client), plan.chunk)
+    finish: Callable[[Flight], Landed] = landed if is_cluster(client) else landed_here
+    kept: dict[int, Flight] = {}
     # tqdm shows samples done, rate and ETA on a terminal and stays quiet elsewhere.
     with tqdm(total=len(todo), unit="sample", disable=None, desc="flying") as bar:
-        for landed in fly(client, files, plan.settings, todo, encoded, chunk=chunk):
-            store.save_encoded(landed.sample.index, landed.payload)
+        for done in fly(client, files, plan.settings, todo, finish, chunk=chunk):
+            store.save_encoded(done.sample.index, done.payload)
+            if done.flight is not None:
+                kept[done.sample.index] = done.flight
             bar.update()
+    return kept
 
 
 def command_bounds(fmus: dict[str, FmuArchive]) -> dict[str, Any]:

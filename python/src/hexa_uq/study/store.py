@@ -16,7 +16,7 @@ from __future__ import annotations
 import io
 import json
 import shutil
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 from functools import cache
 from pathlib import Path
 from typing import Any
@@ -103,11 +103,13 @@ class StudyStore:
         with atomic_write(self._file(index), "wb") as f:
             f.write(payload)
 
-    def load_all(self, samples: Sequence[Sample]) -> list[Flight]:
-        """Every planned sample from disk, histories from the ensemble where compacted."""
+    def load_all(self, samples: Sequence[Sample], flown: Mapping[int, Flight] | None = None) -> list[Flight]:
+        """Every planned sample, histories from the ensemble where compacted:
+        from `flown` (flights this process just flew and saved, by index), else from disk."""
         flights = []
+        flown = flown or {}
         for sample in samples:
-            flight = decode(self._file(sample.index).read_bytes())
+            flight = flown.get(sample.index) or decode(self._file(sample.index).read_bytes())
             if not same_sample(flight.sample, sample):
                 raise ValueError(f"{self._file(sample.index)} holds {flight.sample}, not the planned {sample}")
             flights.append(flight)
