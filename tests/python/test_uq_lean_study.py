@@ -231,3 +231,32 @@ def test_the_report_draws_each_figure_once_and_gives_savefigs_pixels(
     assert np.array_equal(
         matplotlib.image.imread(tmp_path / "savefig.png"), matplotlib.image.imread(tmp_path / "once.png")
     )
+
+
+def test_in_process_threads_fly_on_that_many_threads_each_with_its_own_runner() -> None:
+    import threading
+
+    from hexa_uq.fmu.archive import fmu_path
+    from hexa_uq.study.cluster import chunks, fly_here
+    from hexa_uq.study.runner_pool import pool_for
+
+    settings = plan(4, 1.0).settings
+    pool = pool_for({"HexaAirship": fmu_path("HexaAirship")})
+    where: dict[int, str] = {}
+
+    def finish(flight: Any) -> int:
+        where[flight.sample.index] = threading.current_thread().name
+        return int(flight.sample.index)
+
+    barrier = threading.Barrier(2, timeout=60)
+    plain_fly = pool.fly
+
+    def fly_together(*args: Any) -> Any:
+        barrier.wait()  # both threads are in a flight at once, or this times out
+        return plain_fly(*args)
+
+    pool.fly = fly_together  # type: ignore[method-assign,assignment]
+    landed = sorted(fly_here(pool, settings, chunks(plan(4, 1.0).design.samples, 1), finish, threads=2))
+    assert landed == [0, 1, 2, 3]
+    assert len(set(where.values())) == 2 and all(n.startswith("hexa-uq-flight") for n in where.values())
+    assert pool.counts()["runners"] == 2
