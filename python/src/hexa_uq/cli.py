@@ -53,7 +53,8 @@ def add_flight_options(parser: argparse.ArgumentParser) -> None:
         default=0.001,
         help=f"co-simulation communication step, s (default 0.001, the paper's controller period). "
         f"{RECOMMENDED_STEP_S * 1e3:g} ms or less is recommended; steps above the stable limit of about "
-        f"{STABLE_STEP_LIMIT_S * 1e3:g} ms are refused. Must divide the 0.01 s output interval.",
+        f"{STABLE_STEP_LIMIT_S * 1e3:g} ms are refused. Must divide the output interval "
+        "(--output-interval; 0.01 s for nominal).",
     )
     parser.add_argument(
         "--controller-ambient",
