@@ -49,9 +49,9 @@ from ..samplers.box import Box
 from ..samplers.inputs import InputSpace, as_space
 from ..samplers.registry import draw
 from ..signals import POSITION, REFERENCE
-from .cluster import fly
+from .cluster import fly, workers_of
 from .parameters import check_parameters_for_mode
-from .pipeline import check_settings, chunk_size, workers_of
+from .pipeline import check_settings, chunk_size
 
 SIGNALS = (*POSITION, *REFERENCE)  # all a mission's two numbers need
 

@@ -1,6 +1,6 @@
 """A study from plan to output files: check the settings, start or resume
-the directory, fly the missing samples on Dask (each saved the moment it
-lands), then compute and write the statistics."""
+the directory, fly the missing samples in this process or on Dask (each
+saved the moment it lands), then compute and write the statistics."""
 
 from __future__ import annotations
 
@@ -13,19 +13,15 @@ from dataclasses import asdict, dataclass
 from pathlib import Path
 from typing import Any
 
-from distributed import Client
-from tqdm import tqdm
-
 from ..analysis.results import StudyResults, assemble
-from ..flight import CONTROLLER_MEASURED, CONTROLLER_NOMINAL, RunSettings, Sample
+from ..flight import CONTROLLER_MEASURED, CONTROLLER_NOMINAL, Flight, RunSettings, Sample
 from ..fmu.archive import FmuArchive, fmu_path
 from ..modes.cosim import RECOMMENDED_STEP_S, STABLE_STEP_LIMIT_S, steps_per_output
 from ..modes.ensemble import MEASURED_REFUSAL, default_chunk
 from ..modes.registry import MODES
 from ..output import files as output_files
 from ..output.atomic import atomic_write
-from .cluster import fly
-from .cluster import landed as encoded
+from .cluster import Landed, fly, is_cluster, landed, landed_here, workers_of
 from .design import Design, parameter_names
 from .parameters import check_parameters_for_mode
 from .ranges import check_samples, descriptions_of
@@ -51,6 +47,7 @@ def check_settings(settings: RunSettings) -> None:
         raise ValueError(f"--controller-ambient must be {CONTROLLER_NOMINAL} or {CONTROLLER_MEASURED}")
     if settings.mode == "ensemble" and settings.controller_ambient == CONTROLLER_MEASURED:
         raise ValueError(MEASURED_REFUSAL)
+    settings.timing.check()
     if settings.mode == "cosim":
         if not (math.isfinite(settings.step_s) and settings.step_s > 0.0):
             raise ValueError(f"--step must be a positive number of seconds, not {settings.step_s}")
@@ -109,11 +106,14 @@ def run_study(
     client_factory: Callable[[], Any],
     *,
     restart: bool = False,
+    histories: bool = True,
     say: Callable[[str], None] = print,
 ) -> StudyRun:
     """Fly what `directory` lacks of `plan` on the client `client_factory()`
     gives (a context manager; a client of None flies in this process), then
-    write the outputs."""
+    write the outputs. With `histories`, every successful sample's time
+    history also goes to `histories.zarr` (and leaves the sample files);
+    without, the sample files keep them and no Zarr store is written."""
     check_settings(plan.settings)
     check_memory(plan.settings, len(plan.design.samples))
     files = plan.fmu_files()
@@ -129,14 +129,15 @@ def run_study(
     todo = [s for s in plan.design.samples if s.index not in done]
     say(f"{directory}: {notice}; {len(plan.design.samples) - len(todo)} samples on disk, flying {len(todo)}")
     clock = Stopwatch()
+    flown_here: dict[int, Flight] = {}
     if todo:
         with client_factory() as client:
             clock.lap("cluster_start_s")
-            fly_and_save(client, plan, files, todo, store)
+            flown_here = fly_and_save(client, plan, files, todo, store)
             clock.lap("flying_s")
         clock.lap("cluster_stop_s")
     elapsed = clock.total()
-    flights = store.load_all(plan.design.samples)
+    flights = store.load_all(plan.design.samples, flown_here)
     clock.lap("loading_s")
     offsets = MODES[plan.settings.mode].offsets(fmus)
     extra = {
@@ -149,8 +150,10 @@ def run_study(
     clock.lap("statistics_s")
     # The ensemble is written once, when the last sample is in; then it alone holds the histories.
     units = units_of(fmus, plan.settings.signals)
-    output_files.write(directory, plan.settings, results, units, ensemble=not store.loaded_from_ensemble)
-    store.compact(flights)
+    write_ensemble = histories and not store.loaded_from_ensemble
+    output_files.write(directory, plan.settings, results, units, ensemble=write_ensemble)
+    if write_ensemble:
+        store.compact(flights)
     clock.lap("writing_s")
     for fmu in fmus.values():
         fmu.close()
@@ -178,10 +181,6 @@ class Stopwatch:
         return time.perf_counter() - self._start
 
 
-def workers_of(client: Client | None) -> int:
-    return 1 if client is None else max(1, len(client.scheduler_info()["workers"]))
-
-
 def chunk_size(settings: RunSettings, samples: int, workers: int, requested: int | None = None) -> int:
     """Samples per task: 1 unless the mode is chunked; then `requested`, or
     the samples spread evenly over the workers within the memory bound of a chunk."""
@@ -195,14 +194,23 @@ def chunk_size(settings: RunSettings, samples: int, workers: int, requested: int
 
 
 def fly_and_save(
-    client: Client | None, plan: StudyPlan, files: dict[str, Path], todo: Sequence[Sample], store: StudyStore
-) -> None:
+    client: Any, plan: StudyPlan, files: dict[str, Path], todo: Sequence[Sample], store: StudyStore
+) -> dict[int, Flight]:
+    """Fly `todo`, saving each sample's file as it lands. Returns the flights
+    flown in this process by index (a cluster's come back as their files only)."""
+    from tqdm import tqdm
+
     chunk = chunk_size(plan.settings, len(todo), workers_of(client), plan.chunk)
+    finish: Callable[[Flight], Landed] = landed if is_cluster(client) else landed_here
+    kept: dict[int, Flight] = {}
     # tqdm shows samples done, rate and ETA on a terminal and stays quiet elsewhere.
     with tqdm(total=len(todo), unit="sample", disable=None, desc="flying") as bar:
-        for landed in fly(client, files, plan.settings, todo, encoded, chunk=chunk):
-            store.save_encoded(landed.sample.index, landed.payload)
+        for done in fly(client, files, plan.settings, todo, finish, chunk=chunk):
+            store.save_encoded(done.sample.index, done.payload)
+            if done.flight is not None:
+                kept[done.sample.index] = done.flight
             bar.update()
+    return kept
 
 
 def command_bounds(fmus: dict[str, FmuArchive]) -> dict[str, Any]:

@@ -41,6 +41,7 @@ def run_sensitivity(
     restart: bool = False,
     chunk: int | None = None,
     units: dict[str, str] | None = None,
+    histories: bool = True,
 ) -> list[dict[str, Any]]:
     """Fly the Saltelli design in `out` (a resumable study) and write
     sensitivity.csv, sensitivity.json and figures/sobol_indices.png."""
@@ -49,7 +50,7 @@ def run_sensitivity(
     source = {"saltelli_base": base, "seed": seed, "T_range_K": space.box.temperature_k}
     source |= {"p_range_Pa": space.box.pressure_pa, "inputs": space.as_json(units)}
     plan = StudyPlan(settings, Design(tuple(samples), source), fmu_dir, chunk)
-    run = run_study(plan, out, client_factory, restart=restart)
+    run = run_study(plan, out, client_factory, restart=restart, histories=histories)
     failed = [f.sample.index for f in run.results.flights if not f.ok]
     if failed:
         raise ValueError(f"Sobol' indices need every sample of the design; samples {failed} failed")
