@@ -261,13 +261,17 @@ bench-fmpy: bench-fmus venv
 bench-ensemble:
 	$(CARGO) bench --locked --bench ensemble
 
-## bench-uq: wall time of the default studies (closed loop, co-simulation, ensemble), FMPy's
-## per-step overhead, a profile of the client side (not part of test).
+## bench-uq: wall and CPU time of the study's commands (100 samples with the ensemble FMU and
+## with the closed-loop FMU, the report on top, 10^4 samples with the ensemble FMU) and their
+## phases, as a Markdown table (not part of test; BENCH_UQ_FLAGS=--skip-10k leaves out the
+## 10^4 samples).
 bench-uq: fmus venv
-	$(PYTHON) python/benchmarks/bench_uq.py
+	$(PYTHON) python/benchmarks/bench_uq.py $(BENCH_UQ_FLAGS)
 
-## instructions: the deterministic benchmark, instruction counts under callgrind (not part of test).
-instructions:
+## instructions: the deterministic benchmark and the figures of record: instruction counts under
+## callgrind of the scalar mission, the per-step scenes and the ensemble (library and FMU, per
+## vehicle per 150 s mission), built as `make fmus` builds (not part of test).
+instructions: build-tools
 	tools/instruction_count.sh
 
 ## mutants: break guarded lines on purpose and check their tests fail (not part of test).

@@ -24,6 +24,23 @@
 #                              (10 controller samples per communication step)
 #     instantiate_free         one fmi2Instantiate + fmi2FreeInstance of HexaAirship
 #                              (the first, which fills the GUID cache, cancels out)
+#   ensemble scenes     instructions per vehicle per 150 s mission of the ensemble, on one
+#                       thread, counted over the mission's window [d, 2d] s as
+#                       (count of 2d s - count of d s) / N x 150 s / d, so that start-up
+#                       and construction cancel; d = ENSEMBLE_VEHICLE_S / N (default
+#                       120 vehicle-seconds: d = 15 s, 1.2 s, 0.12 s for N = 8, 100, 1000):
+#     ensemble_ISA_N           the library `Ensemble` (examples/ensemble_rate.rs, one
+#                              `advance_to`), for N = 8, 100, 1000 and every instruction
+#                              set of avx2 and baseline the processor has
+#     ensemble_fmu_N           HexaAirshipEnsemble through its fmi3* C entry points
+#                              (examples/ensemble_fmu_rate.rs: fmi3DoStep at 0.01 s and one
+#                              fmi3GetFloat64 of the 14 N outputs per step), its default
+#                              (preferred) instruction set, one CPU (taskset), and its ratio
+#                              to the library on that instruction set
+#
+# The binaries are those of `make fmus`: the release profile, built for the portable
+# target by cargo-zigbuild (target/build-tools-venv, `make build-tools`), so the counts
+# are of the code the FMUs ship and the build shares `make fmus`'s compilation.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -32,16 +49,26 @@ if ! command -v valgrind >/dev/null; then
     exit 2
 fi
 
+zigbuild_venv=${ZIGBUILD_VENV:-target/build-tools-venv}
+if [ ! -x "$zigbuild_venv/bin/cargo-zigbuild" ]; then
+    echo "instruction_count.sh: cargo-zigbuild is needed in $zigbuild_venv (make build-tools)" >&2
+    exit 2
+fi
 out_dir=target/callgrind
+bin=target/x86_64-unknown-linux-gnu/release
 mkdir -p "$out_dir"
-cargo build --quiet --locked --release --bin airship_mission --example fmu_steps
+PATH="$(cd "$zigbuild_venv/bin" && pwd):$PATH" cargo zigbuild --quiet --locked --release \
+    --target x86_64-unknown-linux-gnu.2.17 -p hexa_airship -p hexa_airship_model -p hexa_airship_packaging \
+    --bin airship_mission --example fmu_steps --example ensemble_rate --example ensemble_fmu_rate
 
-# instructions NAME COMMAND...: runs COMMAND under callgrind and prints its instruction count.
+# instructions NAME COMMAND...: runs COMMAND under callgrind (started by the command in
+# the array $launcher, if any) and prints its instruction count.
+launcher=()
 instructions() {
     local name=$1
     shift
     local file="$out_dir/$name.out"
-    valgrind --tool=callgrind --callgrind-out-file="$file" "$@" >/dev/null 2>"$out_dir/$name.log"
+    "${launcher[@]}" valgrind --tool=callgrind --callgrind-out-file="$file" "$@" >"$out_dir/$name.stdout" 2>"$out_dir/$name.log"
     awk '/^(summary|totals):/ { print $2; exit }' "$file"
 }
 
@@ -74,14 +101,14 @@ mallocs() {
 per_step() {
     local name=$1 n=$2 scene=$3 step=$4
     local once twice
-    once=$(instructions "$name.N" target/release/examples/fmu_steps "$scene" "$n" "$step")
-    twice=$(instructions "$name.2N" target/release/examples/fmu_steps "$scene" $((2 * n)) "$step")
+    once=$(instructions "$name.N" $bin/examples/fmu_steps "$scene" "$n" "$step")
+    twice=$(instructions "$name.2N" $bin/examples/fmu_steps "$scene" $((2 * n)) "$step")
     local allocations=$(($(mallocs "$out_dir/$name.2N.out") - $(mallocs "$out_dir/$name.N.out")))
     printf '%-18s %12d instructions per step ((%d - %d) / %d), %d allocations in the extra %d steps (callgrind_annotate %s)\n' \
         "$name" $(((twice - once) / n)) "$twice" "$once" "$n" "$allocations" "$n" "$out_dir/$name.2N.out"
 }
 
-count mission_150s target/release/airship_mission --duration-s 150 --output-interval-s 150
+count mission_150s $bin/airship_mission --duration-s 150 --output-interval-s 150
 per_step derivative 100000 derivative 0
 per_step core_step_1ms 10000 core 0.001
 per_step fmu_step_1ms 10000 airship 0.001
@@ -89,3 +116,50 @@ per_step pass_through_step 10000 pass-through 0.001
 per_step core_step_10ms 1000 core 0.01
 per_step fmu_step_10ms 1000 airship 0.01
 per_step instantiate_free 20 instantiate 0
+
+# ensemble_run KIND N D NAME: the instructions of N vehicles flying D s of the mission; KIND
+# is an instruction set (the library, one thread) or fmu (the FMU, on one CPU: its threads
+# follow the affinity). Called in $(...), so $launcher is set for this run only.
+ensemble_run() {
+    local kind=$1 n=$2 d=$3 name=$4
+    if [ "$kind" = fmu ]; then
+        launcher=(taskset -c 0)
+        instructions "$name" "$bin/examples/ensemble_fmu_rate" "$n" "$d" 0.01 fmu
+    else
+        instructions "$name" "$bin/examples/ensemble_rate" "$n" "$kind" 1 "$d"
+    fi
+}
+
+# per_vehicle NAME KIND N: instructions per vehicle per 150 s mission, from runs of d and 2d s;
+# prints them and sets $per_vehicle_result.
+per_vehicle() {
+    local name=$1 kind=$2 n=$3
+    local d twice_d once twice
+    d=$(awk -v v="$vehicle_s" -v n="$n" 'BEGIN { printf "%g", v / n }')
+    twice_d=$(awk -v d="$d" 'BEGIN { printf "%g", 2 * d }')
+    once=$(ensemble_run "$kind" "$n" "$d" "$name.d")
+    twice=$(ensemble_run "$kind" "$n" "$twice_d" "$name.2d")
+    per_vehicle_result=$(awk -v a="$once" -v b="$twice" -v n="$n" -v d="$d" 'BEGIN { printf "%.0f", (b - a) / n * 150 / d }')
+    printf '%-18s %12d instructions per vehicle per 150 s mission ((%d - %d) / %d x 150 / %s, the window [%s, %s] s; callgrind_annotate %s)\n' \
+        "$name" "$per_vehicle_result" "$twice" "$once" "$n" "$d" "$d" "$twice_d" "$out_dir/$name.2d.out"
+}
+
+vehicle_s=${ENSEMBLE_VEHICLE_S:-120}
+isas=()
+for isa in avx2 baseline; do
+    if [ "$isa" = baseline ] || grep -qw "$isa" /proc/cpuinfo; then isas+=("$isa"); fi
+done
+# The kernel the FMU uses (InstructionSet::preferred), from ensemble_fmu_rate's first line.
+preferred=$("$bin/examples/ensemble_fmu_rate" 1 0.01 0.01 fmu | sed -n 's/.*, \([a-z0-9]*\) kernel,.*/\1/p')
+[[ " ${isas[*]} " == *" $preferred "* ]] || isas=("$preferred" "${isas[@]}")
+echo "ensemble scenes: runs of ENSEMBLE_VEHICLE_S = $vehicle_s vehicle-seconds, scaled to the 150 s mission"
+for n in 8 100 1000; do
+    library_on_preferred=
+    for isa in "${isas[@]}"; do
+        per_vehicle "ensemble_${isa}_$n" "$isa" "$n"
+        [ "$isa" != "$preferred" ] || library_on_preferred=$per_vehicle_result
+    done
+    per_vehicle "ensemble_fmu_$n" fmu "$n"
+    awk -v f="$per_vehicle_result" -v l="$library_on_preferred" -v isa="$preferred" -v n="$n" \
+        'BEGIN { printf "%-18s %12.3f the FMU / the library (%s), N = %d\n", "ensemble_fmu_ratio", f / l, isa, n }'
+done
