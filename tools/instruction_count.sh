@@ -28,7 +28,7 @@
 #                       thread, counted over the mission's window [d, 2d] s as
 #                       (count of 2d s - count of d s) / N x 150 s / d, so that start-up
 #                       and construction cancel; d = ENSEMBLE_VEHICLE_S / N (default
-#                       120 vehicle-seconds: d = 15 s, 1.2 s, 0.12 s for N = 8, 100, 1000):
+#                       60 vehicle-seconds: d = 7.5 s, 0.6 s, 0.06 s for N = 8, 100, 1000):
 #     ensemble_ISA_N           the library `Ensemble` (examples/ensemble_rate.rs, one
 #                              `advance_to`), for N = 8, 100, 1000 and every instruction
 #                              set of avx2 and baseline the processor has
@@ -57,9 +57,17 @@ fi
 out_dir=target/callgrind
 bin=target/x86_64-unknown-linux-gnu/release
 mkdir -p "$out_dir"
-PATH="$(cd "$zigbuild_venv/bin" && pwd):$PATH" cargo zigbuild --quiet --locked --release \
-    --target x86_64-unknown-linux-gnu.2.17 -p hexa_airship -p hexa_airship_model -p hexa_airship_packaging \
-    --bin airship_mission --example fmu_steps --example ensemble_rate --example ensemble_fmu_rate
+# Two builds: `make fmus`'s own (airship_mission among its binaries; nothing to do after
+# `make fmus`), then the examples. These need the dev-dependencies, which unify other
+# features into shared dependencies (serde, serde_json, nalgebra), so cargo compiles the
+# two crates once more for them; one command for both would rebuild airship_mission that
+# way too, and `make fmus` would then rebuild it back.
+zigbuild() {
+    PATH="$(cd "$zigbuild_venv/bin" && pwd):$PATH" cargo zigbuild --quiet --locked --release \
+        --target x86_64-unknown-linux-gnu.2.17 "$@"
+}
+zigbuild -p hexa_airship -p hexa_airship_model -p hexa_airship_packaging
+zigbuild -p hexa_airship --example fmu_steps --example ensemble_rate --example ensemble_fmu_rate
 
 # instructions NAME COMMAND...: runs COMMAND under callgrind (started by the command in
 # the array $launcher, if any) and prints its instruction count.
@@ -144,7 +152,7 @@ per_vehicle() {
         "$name" "$per_vehicle_result" "$twice" "$once" "$n" "$d" "$d" "$twice_d" "$out_dir/$name.2d.out"
 }
 
-vehicle_s=${ENSEMBLE_VEHICLE_S:-120}
+vehicle_s=${ENSEMBLE_VEHICLE_S:-60}
 isas=()
 for isa in avx2 baseline; do
     if [ "$isa" = baseline ] || grep -qw "$isa" /proc/cpuinfo; then isas+=("$isa"); fi

@@ -66,10 +66,13 @@ def test_make_uq_compiles_the_rust_code_once() -> None:
 def test_make_instructions_counts_the_binaries_make_fmus_builds() -> None:
     (fmus,) = cargo_builds(dry_run("fmus"))
     script = (ROOT / "tools" / "instruction_count.sh").read_text().replace("\\\n", " ")
-    script_builds = cargo_builds(script.splitlines())
-    assert len(script_builds) == 1, script_builds
-    assert build_flags(script_builds[0]) == build_flags(fmus)
-    # ... and runs them from where `make fmus` puts them.
+    (zigbuild,) = cargo_builds(script.splitlines())
+    assert build_flags(zigbuild) == build_flags(fmus)
+    # The script's first build is `make fmus`'s package set, so it finds it done (and
+    # leaves airship_mission as `make fmus` built it).
+    packages = re.findall(r"-p (\S+)", fmus)
+    assert re.search(r"^zigbuild " + re.escape(" ".join(f"-p {p}" for p in packages)) + "$", script, re.MULTILINE)
+    # ... and runs the binaries from where `make fmus` puts them.
     portable_dir = re.search(r"^PORTABLE_DIR := (\S+)$", MAKEFILE, flags=re.MULTILINE)
     assert portable_dir is not None
     assert f"bin={portable_dir.group(1)}\n" in script
