@@ -3,7 +3,12 @@
 # run executes. Unlike a wall-clock time it does not move with whatever else the
 # machine is doing, so a regression shows as a number.
 #
-#   tools/instruction_count.sh            # prints one line per scene
+#   tools/instruction_count.sh [GROUP...]   # prints one line per scene
+#
+# GROUPs: mission, steps, ensemble (default: all three). ENSEMBLE_SIZES (default
+# "8 100 1000") and ENSEMBLE_ISAS (default "avx2 baseline") choose the ensemble
+# scenes; NO_BUILD=1 counts the binaries as they are; CARGO_TARGET_DIR and cargo's CARGO_PROFILE_RELEASE_* variables are
+# honoured (tools/build_profiles.sh uses them to count other profiles).
 #
 # Scenes:
 #   mission_150s        the `airship_mission` CLI flying the nominal 150 s mission
@@ -55,7 +60,7 @@ if [ ! -x "$zigbuild_venv/bin/cargo-zigbuild" ]; then
     exit 2
 fi
 out_dir=target/callgrind
-bin=target/x86_64-unknown-linux-gnu/release
+bin=${CARGO_TARGET_DIR:-target}/x86_64-unknown-linux-gnu/release
 mkdir -p "$out_dir"
 # Two builds: `make fmus`'s own (airship_mission among its binaries; nothing to do after
 # `make fmus`), then the examples. These need the dev-dependencies, which unify other
@@ -66,8 +71,10 @@ zigbuild() {
     PATH="$(cd "$zigbuild_venv/bin" && pwd):$PATH" cargo zigbuild --quiet --locked --release \
         --target x86_64-unknown-linux-gnu.2.17 "$@"
 }
-zigbuild -p hexa_airship -p hexa_airship_model -p hexa_airship_packaging
-zigbuild -p hexa_airship --example fmu_steps --example ensemble_rate --example ensemble_fmu_rate
+if [ -z "${NO_BUILD:-}" ]; then
+    zigbuild -p hexa_airship -p hexa_airship_model -p hexa_airship_packaging
+    zigbuild -p hexa_airship --example fmu_steps --example ensemble_rate --example ensemble_fmu_rate
+fi
 
 # instructions NAME COMMAND...: runs COMMAND under callgrind (started by the command in
 # the array $launcher, if any) and prints its instruction count.
@@ -76,16 +83,22 @@ instructions() {
     local name=$1
     shift
     local file="$out_dir/$name.out"
-    "${launcher[@]}" valgrind --tool=callgrind --callgrind-out-file="$file" "$@" >"$out_dir/$name.stdout" 2>"$out_dir/$name.log"
+    if ! "${launcher[@]}" valgrind --tool=callgrind --callgrind-out-file="$file" "$@" >"$out_dir/$name.stdout" 2>"$out_dir/$name.log"; then
+        printf '%-18s failed: `%s` exited with an error (%s)\n' "$name" "$*" "$out_dir/$name.log" >&2
+        return 1
+    fi
     awk '/^(summary|totals):/ { print $2; exit }' "$file"
 }
+
+# A scene whose program failed prints no figure; the script then exits with status 1.
+status=0
 
 # count NAME COMMAND...: prints "NAME <instructions>".
 count() {
     local name=$1
     shift
     local total
-    total=$(instructions "$name" "$@")
+    total=$(instructions "$name" "$@") || { status=1; return 0; }
     printf '%-18s %12d instructions (%s; callgrind_annotate %s for the profile)\n' \
         "$name" "$total" "$(awk -v n="$total" 'BEGIN { printf "%.1f million", n / 1e6 }')" "$out_dir/$name.out"
 }
@@ -109,21 +122,27 @@ mallocs() {
 per_step() {
     local name=$1 n=$2 scene=$3 step=$4
     local once twice
-    once=$(instructions "$name.N" $bin/examples/fmu_steps "$scene" "$n" "$step")
-    twice=$(instructions "$name.2N" $bin/examples/fmu_steps "$scene" $((2 * n)) "$step")
+    once=$(instructions "$name.N" "$bin/examples/fmu_steps" "$scene" "$n" "$step") || { status=1; return 0; }
+    twice=$(instructions "$name.2N" "$bin/examples/fmu_steps" "$scene" $((2 * n)) "$step") || { status=1; return 0; }
     local allocations=$(($(mallocs "$out_dir/$name.2N.out") - $(mallocs "$out_dir/$name.N.out")))
     printf '%-18s %12d instructions per step ((%d - %d) / %d), %d allocations in the extra %d steps (callgrind_annotate %s)\n' \
         "$name" $(((twice - once) / n)) "$twice" "$once" "$n" "$allocations" "$n" "$out_dir/$name.2N.out"
 }
 
-count mission_150s $bin/airship_mission --duration-s 150 --output-interval-s 150
-per_step derivative 100000 derivative 0
-per_step core_step_1ms 10000 core 0.001
-per_step fmu_step_1ms 10000 airship 0.001
-per_step pass_through_step 10000 pass-through 0.001
-per_step core_step_10ms 1000 core 0.01
-per_step fmu_step_10ms 1000 airship 0.01
-per_step instantiate_free 20 instantiate 0
+groups=" ${*:-mission steps ensemble} "
+if [[ $groups == *" mission "* ]]; then
+    count mission_150s "$bin/airship_mission" --duration-s 150 --output-interval-s 150
+fi
+if [[ $groups == *" steps "* ]]; then
+    per_step derivative 100000 derivative 0
+    per_step core_step_1ms 10000 core 0.001
+    per_step fmu_step_1ms 10000 airship 0.001
+    per_step pass_through_step 10000 pass-through 0.001
+    per_step core_step_10ms 1000 core 0.01
+    per_step fmu_step_10ms 1000 airship 0.01
+    per_step instantiate_free 20 instantiate 0
+fi
+[[ $groups == *" ensemble "* ]] || exit "$status"
 
 # ensemble_run KIND N D NAME: the instructions of N vehicles flying D s of the mission; KIND
 # is an instruction set (the library, one thread) or fmu (the FMU, on one CPU: its threads
@@ -145,8 +164,9 @@ per_vehicle() {
     local d twice_d once twice
     d=$(awk -v v="$vehicle_s" -v n="$n" 'BEGIN { printf "%g", v / n }')
     twice_d=$(awk -v d="$d" 'BEGIN { printf "%g", 2 * d }')
-    once=$(ensemble_run "$kind" "$n" "$d" "$name.d")
-    twice=$(ensemble_run "$kind" "$n" "$twice_d" "$name.2d")
+    per_vehicle_result=
+    once=$(ensemble_run "$kind" "$n" "$d" "$name.d") || { status=1; return 0; }
+    twice=$(ensemble_run "$kind" "$n" "$twice_d" "$name.2d") || { status=1; return 0; }
     per_vehicle_result=$(awk -v a="$once" -v b="$twice" -v n="$n" -v d="$d" 'BEGIN { printf "%.0f", (b - a) / n * 150 / d }')
     printf '%-18s %12d instructions per vehicle per 150 s mission ((%d - %d) / %d x 150 / %s, the window [%s, %s] s; callgrind_annotate %s)\n' \
         "$name" "$per_vehicle_result" "$twice" "$once" "$n" "$d" "$d" "$twice_d" "$out_dir/$name.2d.out"
@@ -154,20 +174,24 @@ per_vehicle() {
 
 vehicle_s=${ENSEMBLE_VEHICLE_S:-60}
 isas=()
-for isa in avx2 baseline; do
+for isa in ${ENSEMBLE_ISAS:-avx2 baseline}; do
     if [ "$isa" = baseline ] || grep -qw "$isa" /proc/cpuinfo; then isas+=("$isa"); fi
 done
 # The kernel the FMU uses (InstructionSet::preferred), from ensemble_fmu_rate's first line.
-preferred=$("$bin/examples/ensemble_fmu_rate" 1 0.01 0.01 fmu | sed -n 's/.*, \([a-z0-9]*\) kernel,.*/\1/p')
-[[ " ${isas[*]} " == *" $preferred "* ]] || isas=("$preferred" "${isas[@]}")
+# (printed before it flies; a failure of the flight itself is reported by its scene below).
+preferred=$({ "$bin/examples/ensemble_fmu_rate" 1 0.01 0.01 fmu 2>/dev/null || true; } |
+    sed -n 's/.*, \([a-z0-9]*\) kernel,.*/\1/p')
+if [ -n "$preferred" ] && [[ " ${isas[*]} " != *" $preferred "* ]]; then isas=("$preferred" "${isas[@]}"); fi
 echo "ensemble scenes: runs of ENSEMBLE_VEHICLE_S = $vehicle_s vehicle-seconds, scaled to the 150 s mission"
-for n in 8 100 1000; do
+for n in ${ENSEMBLE_SIZES:-8 100 1000}; do
     library_on_preferred=
     for isa in "${isas[@]}"; do
         per_vehicle "ensemble_${isa}_$n" "$isa" "$n"
         [ "$isa" != "$preferred" ] || library_on_preferred=$per_vehicle_result
     done
     per_vehicle "ensemble_fmu_$n" fmu "$n"
+    [ -n "$per_vehicle_result" ] && [ -n "$library_on_preferred" ] || continue
     awk -v f="$per_vehicle_result" -v l="$library_on_preferred" -v isa="$preferred" -v n="$n" \
         'BEGIN { printf "%-18s %12.3f the FMU / the library (%s), N = %d\n", "ensemble_fmu_ratio", f / l, isa, n }'
 done
+exit "$status"

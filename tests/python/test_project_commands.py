@@ -71,8 +71,8 @@ def test_make_instructions_counts_the_binaries_make_fmus_builds() -> None:
     # The script's first build is `make fmus`'s package set, so it finds it done (and
     # leaves airship_mission as `make fmus` built it).
     packages = re.findall(r"-p (\S+)", fmus)
-    assert re.search(r"^zigbuild " + re.escape(" ".join(f"-p {p}" for p in packages)) + "$", script, re.MULTILINE)
+    assert re.search(r"^ *zigbuild " + re.escape(" ".join(f"-p {p}" for p in packages)) + "$", script, re.MULTILINE)
     # ... and runs the binaries from where `make fmus` puts them.
     portable_dir = re.search(r"^PORTABLE_DIR := (\S+)$", MAKEFILE, flags=re.MULTILINE)
     assert portable_dir is not None
-    assert f"bin={portable_dir.group(1)}\n" in script
+    assert f"bin=${{CARGO_TARGET_DIR:-target}}{portable_dir.group(1).removeprefix('target')}\n" in script
