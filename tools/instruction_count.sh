@@ -59,7 +59,7 @@ if [ ! -x "$zigbuild_venv/bin/cargo-zigbuild" ]; then
     echo "instruction_count.sh: cargo-zigbuild is needed in $zigbuild_venv (make build-tools)" >&2
     exit 2
 fi
-out_dir=target/callgrind
+out_dir=${CARGO_TARGET_DIR:-target}/callgrind
 bin=${CARGO_TARGET_DIR:-target}/x86_64-unknown-linux-gnu/release
 mkdir -p "$out_dir"
 # Two builds: `make fmus`'s own (airship_mission among its binaries; nothing to do after
