@@ -54,6 +54,10 @@ class Timed:
         return ", ".join([*parts, f"rest {self.rest_s():.2f}"])
 
 
+class CommandFailed(Exception):
+    """A timed command exited with an error."""
+
+
 def children_cpu_s() -> float:
     """User + system CPU seconds of every child process waited for so far."""
     usage = resource.getrusage(resource.RUSAGE_CHILDREN)
@@ -68,7 +72,7 @@ def timed(name: str, args: list[str], scratch: Path, study_dir: Path | None) -> 
     wall_s = time.perf_counter() - start
     cpu_s = children_cpu_s() - cpu_before
     if done.returncode != 0:
-        sys.exit(f"bench_uq: `hexa-uq {' '.join(args)}` failed ({done.returncode}):\n{done.stderr}")
+        raise CommandFailed(f"`hexa-uq {' '.join(args)}` failed ({done.returncode}):\n{done.stderr}")
     phases: dict[str, float] = {}
     if study_dir is not None and (study_dir / "timings.json").is_file():
         raw = json.loads((study_dir / "timings.json").read_text())
@@ -97,6 +101,7 @@ def main() -> None:
     fmu_dir = ["--fmu-dir", str(args.fmu_dir)] if args.fmu_dir is not None else []
     rows: list[Timed] = []
     load_before = os.getloadavg()
+    failure: CommandFailed | None = None
     with tempfile.TemporaryDirectory(prefix="hexa-uq-bench-") as scratch_dir:
         scratch = Path(scratch_dir)
 
@@ -105,19 +110,21 @@ def main() -> None:
             mc = ["mc", "--out", str(directory), *options, "--no-report", *fmu_dir]
             rows.append(timed(name, mc, scratch, directory))
 
-        study("100 samples, ensemble FMU", "ensemble", "--n", "100", "--mode", "ensemble")
-        study("100 samples, closed-loop FMU per sample", "closed-loop", "--n", "100")
-        rows.append(
-            timed(
-                "the report on top (of the closed-loop study)", ["report", str(scratch / "closed-loop")], scratch, None
-            )
-        )
-        if not args.skip_10k:
-            study("10^4 samples, ensemble FMU", "ensemble-10k", "--n", "10000", "--mode", "ensemble")
+        try:
+            study("100 samples, ensemble FMU", "ensemble", "--n", "100", "--mode", "ensemble")
+            study("100 samples, closed-loop FMU per sample", "closed-loop", "--n", "100")
+            report = ["report", str(scratch / "closed-loop")]
+            rows.append(timed("the report on top (of the closed-loop study)", report, scratch, None))
+            if not args.skip_10k:
+                study("10^4 samples, ensemble FMU", "ensemble-10k", "--n", "10000", "--mode", "ensemble")
+        except CommandFailed as error:
+            failure = error  # the rows measured so far are still printed
     print(f"{len(os.sched_getaffinity(0))} cores; load average before: {' '.join(f'{x:.1f}' for x in load_before)}\n")
     print(table(rows))
     if args.json is not None:
         args.json.write_text(json.dumps([asdict(r) | {"rest_s": r.rest_s()} for r in rows], indent=2) + "\n")
+    if failure is not None:
+        sys.exit(f"bench_uq: {failure}")
 
 
 if __name__ == "__main__":
