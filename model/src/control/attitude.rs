@@ -11,8 +11,8 @@
 //! still computed, once, because they are outputs.
 
 use crate::frames::Euler123;
-use crate::numerics::angles::atan2;
 use crate::numerics::lanes::{Real, array, splat_array};
+use crate::numerics::trig::{asin, atan2};
 use nalgebra::{Matrix3, Vector3};
 
 /// The attitude command of one sample: magnitude, angles and matrix.
@@ -105,8 +105,8 @@ impl<R: Real> AttitudeCommandOf<R> {
         let magnitude = (f[0] * f[0] + f[1] * f[1] + f[2] * f[2]).sqrt();
         let [n1, n2, n3] = [f[0] / magnitude, f[1] / magnitude, f[2] / magnitude];
         let angles = [
-            (-n2).zip_map(n3, atan2),
-            n1.clamp_to(R::splat(-1.0), R::splat(1.0)).map(f64::asin),
+            atan2(-n2, n3),
+            asin(n1.clamp_to(R::splat(-1.0), R::splat(1.0))),
             R::splat(heading.rad),
         ];
         // cos and sin of thetabar and phibar, from n (module documentation).
@@ -148,14 +148,14 @@ pub struct AttitudeLaw {
 
 /// The 1-2-3 angles (rad) of `A B^T` for row-major `A`, `B`, from the five
 /// entries that [`Euler123::from_matrix`] reads: `(A B^T)_ij = a_i . b_j`
-/// (with the `atan2` of [`crate::numerics::angles`]).
+/// (with the branch-free `atan2` and `asin` of [`crate::numerics::trig`]).
 #[inline(always)]
 fn euler_of_a_bt<R: Real>(a: &[[R; 3]; 3], b: &[[R; 3]; 3]) -> [R; 3] {
     let dot = |i: usize, j: usize| a[i][0] * b[j][0] + a[i][1] * b[j][1] + a[i][2] * b[j][2];
     [
-        (-dot(2, 1)).zip_map(dot(2, 2), atan2),
-        dot(2, 0).clamp_to(R::splat(-1.0), R::splat(1.0)).map(f64::asin),
-        (-dot(1, 0)).zip_map(dot(0, 0), atan2),
+        atan2(-dot(2, 1), dot(2, 2)),
+        asin(dot(2, 0).clamp_to(R::splat(-1.0), R::splat(1.0))),
+        atan2(-dot(1, 0), dot(0, 0)),
     ]
 }
 

@@ -6,14 +6,17 @@
 //! Every operation of [`Real`] on [`Lanes`] is the `f64` operation applied to
 //! each lane on its own: `+ - * /` and `sqrt` are correctly rounded in IEEE
 //! 754, in a SIMD register as in a scalar one, and the comparisons and
-//! selections ([`Real::max_of`], [`Real::clamp_to`], [`Real::saturate`]) are
-//! written as the same branches for both types. Rust never contracts `a b + c`
-//! into a fused multiply-add on its own, so enabling FMA for a lane kernel does
-//! not change a result. The transcendental functions (`atan`, `asin`) are the
-//! scalar `std` functions applied lane by lane ([`Real::map`]): the
-//! controller calls five of them per sample, the derivative none. No operation
-//! mixes lanes, so a lane that goes to NaN or infinity leaves the others'
-//! bits alone.
+//! selections ([`Real::max_of`], [`Real::clamp_to`], [`Real::saturate`],
+//! [`Real::select_less`]) and the sign operations ([`Real::abs`],
+//! [`Real::copysign`]) are written as the same branches and bit operations
+//! for both types. Rust never contracts `a b + c` into a fused multiply-add
+//! on its own, so enabling FMA for a lane kernel does not change a result.
+//! The controller's transcendental functions (three `atan2` and two `asin`
+//! per sample, none in the derivative) are written once over [`Real`] from
+//! these operations ([`crate::numerics::trig`]), so they too give each lane
+//! the scalar bits; [`Real::map`] and [`Real::zip_map`] remain for a scalar
+//! function applied lane by lane. No operation mixes lanes, so a lane that
+//! goes to NaN or infinity leaves the others' bits alone.
 //!
 //! The AVX2 lane kernel runs on `avx::AvxLanes` instead (x86-64 only): the
 //! same eight lanes in two AVX registers, each operation one AVX instruction
@@ -48,6 +51,13 @@ pub trait Real:
     /// `sigma_[lo, hi](x)` of (35) [docs/model.md section 7]: `lo` if `x < lo`,
     /// else `hi` if `x > hi`, else `x`, lane by lane.
     fn saturate(self, lo: Self, hi: Self) -> Self;
+    /// `|x|`, lane by lane (the sign bit cleared, NaN included).
+    fn abs(self) -> Self;
+    /// The magnitude of `self` with the sign bit of `sign`, lane by lane.
+    fn copysign(self, sign: Self) -> Self;
+    /// `if self < other { then } else { otherwise }`, lane by lane (an
+    /// ordered compare: false when either is NaN).
+    fn select_less(self, other: Self, then: Self, otherwise: Self) -> Self;
 }
 
 impl Real for f64 {
@@ -95,6 +105,18 @@ impl Real for f64 {
         } else {
             self
         }
+    }
+    #[inline(always)]
+    fn abs(self) -> Self {
+        f64::abs(self)
+    }
+    #[inline(always)]
+    fn copysign(self, sign: Self) -> Self {
+        f64::copysign(self, sign)
+    }
+    #[inline(always)]
+    fn select_less(self, other: Self, then: Self, otherwise: Self) -> Self {
+        if self < other { then } else { otherwise }
     }
 }
 
@@ -227,6 +249,18 @@ impl<const W: usize> Real for Lanes<W> {
     fn saturate(self, lo: Self, hi: Self) -> Self {
         Self::from_fn(|i| self.0[i].saturate(lo.0[i], hi.0[i]))
     }
+    #[inline(always)]
+    fn abs(self) -> Self {
+        Self(map_lanes(&self.0, f64::abs))
+    }
+    #[inline(always)]
+    fn copysign(self, sign: Self) -> Self {
+        Self(zip_lanes(&self.0, &sign.0, f64::copysign))
+    }
+    #[inline(always)]
+    fn select_less(self, other: Self, then: Self, otherwise: Self) -> Self {
+        Self::from_fn(|i| self.0[i].select_less(other.0[i], then.0[i], otherwise.0[i]))
+    }
 }
 
 /// Eight lanes held as two AVX registers of four `f64`: the number type of the
@@ -250,7 +284,11 @@ impl<const W: usize> Real for Lanes<W> {
 /// second operand when either is NaN or both are zeros): exactly
 /// [`Real::max_of`] and [`Real::min_of`]. [`Real::clamp_to`] is those two in
 /// its order (`max(lo, x)`, then `min(hi, .)`), and [`Real::saturate`] picks
-/// `lo` with an ordered `x < lo` mask over `min(hi, x)`. No fused
+/// `lo` with an ordered `x < lo` mask over `min(hi, x)`;
+/// [`Real::select_less`] is that ordered mask (`vcmpltpd`, false for NaN) and
+/// `vblendvpd`. [`Real::abs`] clears the sign bit (`vandnpd` with `-0.0`) and
+/// [`Real::copysign`] ors the sign bit of its argument (`vandpd`) into that,
+/// as `f64::abs` and `f64::copysign` do. No fused
 /// multiply-add is used. [`Real::map`] and [`Real::zip_map`] apply the scalar
 /// function lane by lane. No operation mixes lanes.
 ///
@@ -266,8 +304,9 @@ impl<const W: usize> Real for Lanes<W> {
 pub(crate) mod avx {
     use super::{Lanes, Real};
     use std::arch::x86_64::{
-        __m256d, _CMP_LT_OQ, _mm256_add_pd, _mm256_blendv_pd, _mm256_cmp_pd, _mm256_div_pd, _mm256_max_pd,
-        _mm256_min_pd, _mm256_mul_pd, _mm256_set1_pd, _mm256_sqrt_pd, _mm256_sub_pd, _mm256_xor_pd,
+        __m256d, _CMP_LT_OQ, _mm256_add_pd, _mm256_and_pd, _mm256_andnot_pd, _mm256_blendv_pd, _mm256_cmp_pd,
+        _mm256_div_pd, _mm256_max_pd, _mm256_min_pd, _mm256_mul_pd, _mm256_or_pd, _mm256_set1_pd, _mm256_sqrt_pd,
+        _mm256_sub_pd, _mm256_xor_pd,
     };
     use std::ops::{Add, Div, Mul, Neg, Sub};
 
@@ -393,6 +432,26 @@ pub(crate) mod avx {
                 blend(inner.1, lo.1, less_than(self.1, lo.1)),
             )
         }
+        #[inline(always)]
+        fn abs(self) -> Self {
+            // The sign bit cleared: `!(-0.0) & x`.
+            let sign = Self::splat(-0.0);
+            halves!(_mm256_andnot_pd(sign, self))
+        }
+        #[inline(always)]
+        fn copysign(self, sign: Self) -> Self {
+            // `|self|` with the sign bit of `sign`: `(!(-0.0) & self) | (-0.0 & sign)`.
+            let sign_bit = Self::splat(-0.0);
+            let sign_only = halves!(_mm256_and_pd(sign_bit, sign));
+            halves!(_mm256_or_pd(self.abs(), sign_only))
+        }
+        #[inline(always)]
+        fn select_less(self, other: Self, then: Self, otherwise: Self) -> Self {
+            AvxLanes(
+                blend(otherwise.0, then.0, less_than(self.0, other.0)),
+                blend(otherwise.1, then.1, less_than(self.1, other.1)),
+            )
+        }
     }
 }
 
@@ -436,6 +495,13 @@ mod tests {
         same(a.max_of(b), &|i| x(i).max_of(y(i)), "max");
         same(a.min_of(b), &|i| x(i).min_of(y(i)), "min");
         same(a.saturate(b, c), &|i| x(i).saturate(y(i), z(i)), "saturate");
+        same(a.abs(), &|i| x(i).abs(), "abs");
+        same(a.copysign(b), &|i| x(i).copysign(y(i)), "copysign");
+        same(
+            a.select_less(b, c, a),
+            &|i| x(i).select_less(y(i), z(i), x(i)),
+            "select_less",
+        );
         let (lo, hi) = (Lanes::splat(-1.0), Lanes::splat(2.0));
         same(a.clamp_to(lo, hi), &|i| x(i).clamp_to(-1.0, 2.0), "clamp");
     }
@@ -472,6 +538,9 @@ mod tests {
             same(a.max_of(b), x.max_of(y), "max");
             same(a.min_of(b), x.min_of(y), "min");
             same(a.saturate(b, c), x.saturate(y, z), "saturate");
+            same(a.abs(), x.abs(), "abs");
+            same(a.copysign(b), x.copysign(y), "copysign");
+            same(a.select_less(b, c, a), x.select_less(y, z, x), "select_less");
             same(a.clamp_to(b, c), x.clamp_to(y, z), "clamp, any bounds");
             let (lo, hi) = (AvxLanes::splat(-1.0), AvxLanes::splat(2.0));
             same(
@@ -498,5 +567,13 @@ mod tests {
         assert_eq!((-7.0).saturate(-5.8, 5.8), -5.8);
         assert_eq!(7.0.saturate(-5.8, 5.8), 5.8);
         assert_eq!(1.5.saturate(-5.8, 5.8), 1.5);
+        // The sign operations and the ordered select.
+        assert_eq!((-0.0f64).abs().to_bits(), 0.0f64.to_bits());
+        assert_eq!(2.0.copysign(-0.0), -2.0);
+        assert_eq!((-3.0).copysign(1.0), 3.0);
+        assert_eq!(1.0.select_less(2.0, 7.0, 9.0), 7.0);
+        assert_eq!(2.0.select_less(2.0, 7.0, 9.0), 9.0);
+        assert_eq!(f64::NAN.select_less(2.0, 7.0, 9.0), 9.0);
+        assert_eq!(1.0.select_less(f64::NAN, 7.0, 9.0), 9.0);
     }
 }
