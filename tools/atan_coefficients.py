@@ -12,7 +12,7 @@ interval, the truncation error relative to `r`, as a power of two.
 A tool run once by hand, not part of the build or of `hexa_uq`.
 """
 
-import mpmath as mp  # type: ignore[import-untyped]
+import mpmath as mp  # type: ignore[import-not-found,import-untyped,unused-ignore]
 
 DEGREE = 10
 
