@@ -138,20 +138,49 @@ impl InstructionSet {
 }
 
 /// An instruction set that this processor has: what a [`Kernel`] is told it
-/// runs with. Made only by the dispatch ([`InstructionSet::run`],
-/// [`InstructionSet::run_preferred`]) after the check, so
-/// holding one proves the check (the AVX2 ensemble kernel relies on it to
-/// make AVX values).
+/// runs with. Made only after the check, by the dispatch
+/// ([`InstructionSet::run`], [`InstructionSet::run_preferred`]) or by
+/// [`Supported::check`], so holding one proves the check (the ensemble
+/// relies on it to make its AVX lane values: [`Supported::avx2`]).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub(crate) struct Supported(InstructionSet);
 
 impl Supported {
+    /// `isa` if this processor has it (the check the dispatch makes), for
+    /// the code that prepares a kernel's data outside the dispatch (the
+    /// ensemble lays its lane groups out for the instruction set they will
+    /// fly with).
+    pub(crate) fn check(isa: InstructionSet) -> Option<Self> {
+        isa.is_supported().then_some(Self(isa))
+    }
+
+    /// The baseline, which every processor of the target has.
+    pub(crate) const BASELINE: Self = Self(InstructionSet::Baseline);
+
     /// The instruction set.
     #[inline(always)]
     pub(crate) fn get(self) -> InstructionSet {
         self.0
     }
+
+    /// The proof that this processor runs AVX2 and FMA instructions: some
+    /// for [`InstructionSet::Avx2`] and [`InstructionSet::Avx512`] (whose
+    /// check includes them), none for the baseline.
+    #[inline(always)]
+    pub(crate) fn avx2(self) -> Option<Avx2> {
+        match self.0 {
+            InstructionSet::Baseline => None,
+            InstructionSet::Avx2 | InstructionSet::Avx512 => Some(Avx2(())),
+        }
+    }
 }
+
+/// Proof that this processor has AVX2 and FMA: made only from a
+/// [`Supported`] of AVX2 or AVX-512 ([`Supported::avx2`]), so holding one
+/// proves the check. What every value of the AVX2 lane type
+/// (`numerics::lanes::avx::AvxLanes`) is made with.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(crate) struct Avx2(());
 
 /// A computation compiled once per instruction set and run through
 /// [`InstructionSet::run`]. `run` must be `#[inline(always)]`, and so must

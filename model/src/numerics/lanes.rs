@@ -15,11 +15,10 @@
 //! mixes lanes, so a lane that goes to NaN or infinity leaves the others'
 //! bits alone.
 //!
-//! The AVX2 lane kernel runs on `avx::AvxLanes` instead (x86-64 only): the
-//! same eight lanes in two AVX registers, each operation one AVX instruction
-//! per four lanes with the same IEEE 754 result (its documentation gives the
-//! instruction of each rule), because LLVM packs the lane loops of [`Lanes`]
-//! only in part.
+//! The AVX2 lane kernel runs on `avx::AvxLanes` instead (x86-64 only): four
+//! lanes in one AVX register, each operation one AVX instruction with the
+//! same IEEE 754 result (its documentation gives the instruction of each
+//! rule), because LLVM packs the lane loops of [`Lanes`] only in part.
 
 use std::ops::{Add, Div, Mul, Neg, Sub};
 
@@ -229,8 +228,9 @@ impl<const W: usize> Real for Lanes<W> {
     }
 }
 
-/// Eight lanes held as two AVX registers of four `f64`: the number type of the
-/// AVX2 copy of the ensemble's lane kernel ([`crate::sim::ensemble`]).
+/// Four lanes in one AVX register of four `f64`: the number type the AVX2
+/// copy of the ensemble's lane kernel flies ([`crate::sim::ensemble`]), and
+/// the type its lane groups are stored in while that kernel is chosen.
 ///
 /// # Why a type of its own
 /// [`Lanes`] leaves the packing to LLVM, which does it only in part: the
@@ -239,8 +239,10 @@ impl<const W: usize> Real for Lanes<W> {
 /// [`crate::numerics::rk4::step_array`], the small arrays of the
 /// derivative) is often vectorised across the *elements* instead, each
 /// vector gathered lane by lane from elements 64 bytes apart and scattered
-/// back. Here every operation is one AVX instruction per half, so there is
-/// nothing left to (mis)vectorise.
+/// back. Here every operation is one AVX instruction, so there is nothing
+/// left to (mis)vectorise; and four lanes in one register, rather than
+/// eight in two, keep the derivative's working set within the sixteen AVX
+/// registers more often (fewer spills to the stack).
 ///
 /// # The same bits as `f64`
 /// `vaddpd`, `vsubpd`, `vmulpd`, `vdivpd` and `vsqrtpd` are the correctly
@@ -255,61 +257,102 @@ impl<const W: usize> Real for Lanes<W> {
 /// function lane by lane. No operation mixes lanes.
 ///
 /// # Safety of the AVX instructions
-/// Every operation executes AVX instructions. The type is private to the
-/// crate and only the AVX2 copy of the ensemble's kernel (in
-/// `sim/ensemble/kernel.rs`, reached only through
-/// [`crate::numerics::isa::InstructionSet::run`] after the processor was
-/// found to have AVX2 and FMA, which its `Supported` token proves) and the
-/// tests (after the same check) make values of it; no other code may.
+/// The operations execute AVX instructions, which is sound only on a
+/// processor that has them. Every value is made on such a processor:
+/// [`AvxLanes::from_array`], the constructor from numbers, takes the
+/// [`Avx2`] proof of the check, and the operations make values only from
+/// values. [`Real::splat`], which the generic kernels call for their
+/// constants and to which `Real` gives no argument for a proof, is called
+/// with `AvxLanes` only by code instantiated with this type: the ensemble's
+/// kernel on lane groups that were made with the proof (in the AVX2 copy of
+/// its dispatch, or for its first controller sample), and the tests after
+/// the same check; debug builds check the processor in it as well.
 #[cfg(target_arch = "x86_64")]
 #[allow(unsafe_code)] // the AVX intrinsics: see "Safety of the AVX instructions" above
 pub(crate) mod avx {
-    use super::{Lanes, Real};
+    use super::Real;
+    pub(crate) use crate::numerics::isa::Avx2;
     use std::arch::x86_64::{
-        __m256d, _CMP_LT_OQ, _mm256_add_pd, _mm256_blendv_pd, _mm256_cmp_pd, _mm256_div_pd, _mm256_max_pd,
-        _mm256_min_pd, _mm256_mul_pd, _mm256_set1_pd, _mm256_sqrt_pd, _mm256_sub_pd, _mm256_xor_pd,
+        __m256d, _CMP_EQ_OQ, _CMP_LT_OQ, _CMP_UNORD_Q, _mm256_add_pd, _mm256_blendv_pd, _mm256_cmp_pd, _mm256_div_pd,
+        _mm256_max_pd, _mm256_min_pd, _mm256_movemask_pd, _mm256_mul_pd, _mm256_set1_pd, _mm256_sqrt_pd, _mm256_sub_pd,
+        _mm256_xor_pd,
     };
     use std::ops::{Add, Div, Mul, Neg, Sub};
 
-    /// Whether the processor runs the AVX instructions of this type: the
-    /// precondition of every value, checked in debug builds where a value
-    /// is made from nothing (`from_lanes`, `splat`).
-    fn has_avx() -> bool {
-        is_x86_feature_detected!("avx")
+    /// `$f` of the registers of the arguments, an `AvxLanes`; `$f` an AVX
+    /// intrinsic on `__m256d` (with its const generic arguments, if any).
+    macro_rules! avx {
+        ($f:ident $(::<$c:ident>)? ($($x:expr),*)) => {{
+            // SAFETY: values of AvxLanes exist only where the processor has
+            // AVX2 (see "Safety of the AVX instructions" on the type).
+            unsafe { AvxLanes($f $(::<$c>)? ($($x.0),*)) }
+        }};
     }
 
-    /// Lanes 0-3 and 4-7 (the layout of [`Lanes<8>`]).
+    /// Lanes 0-3 of one AVX register.
     #[derive(Debug, Clone, Copy)]
-    #[repr(C, align(64))]
-    pub(crate) struct AvxLanes(__m256d, __m256d);
+    #[repr(transparent)]
+    pub(crate) struct AvxLanes(__m256d);
+
+    /// Lanes per value.
+    pub(crate) const WIDTH: usize = 4;
 
     impl AvxLanes {
-        /// The same eight lanes.
+        /// The lanes `x`, on a processor that `_proof` shows has AVX2.
         #[inline(always)]
-        pub(crate) fn from_lanes(x: Lanes<8>) -> Self {
-            debug_assert!(has_avx(), "AvxLanes made on a processor without AVX");
-            // SAFETY: both types are 64 bytes of eight f64 in lane order
-            // (repr(C), align 64), and every bit pattern is valid for both.
-            unsafe { std::mem::transmute::<Lanes<8>, AvxLanes>(x) }
+        pub(crate) fn from_array(x: [f64; WIDTH], _proof: Avx2) -> Self {
+            Self::from_array_of_value(x)
         }
 
-        /// The same eight lanes.
+        /// The lanes `x` where a value of this type already exists (so the
+        /// processor has AVX2): the private constructor of the operations.
         #[inline(always)]
-        pub(crate) fn to_lanes(self) -> Lanes<8> {
-            // SAFETY: as in `from_lanes`.
-            unsafe { std::mem::transmute::<AvxLanes, Lanes<8>>(self) }
+        fn from_array_of_value(x: [f64; WIDTH]) -> Self {
+            // SAFETY: `__m256d` is 32 bytes of four f64 in lane order, and
+            // every bit pattern is valid for both types.
+            Self(unsafe { std::mem::transmute::<[f64; WIDTH], __m256d>(x) })
+        }
+
+        /// The four lanes.
+        #[inline(always)]
+        pub(crate) fn to_array(self) -> [f64; WIDTH] {
+            // SAFETY: as in `from_array_of_value`.
+            unsafe { std::mem::transmute::<__m256d, [f64; WIDTH]>(self.0) }
+        }
+
+        /// Lane `i` (< 4).
+        #[inline(always)]
+        pub(crate) fn lane(self, i: usize) -> f64 {
+            self.to_array()[i]
+        }
+
+        /// Lane `i` (< 4) replaced by `x`.
+        #[inline(always)]
+        pub(crate) fn set_lane(&mut self, i: usize, x: f64) {
+            let mut lanes = self.to_array();
+            lanes[i] = x;
+            *self = Self::from_array_of_value(lanes);
+        }
+
+        /// Bit `i` set where lane `i` is `== 0.0` (ordered: NaN is not).
+        #[inline(always)]
+        pub(crate) fn zero_mask(self) -> u32 {
+            let zero = Self::splat(0.0);
+            movemask(avx!(_mm256_cmp_pd::<_CMP_EQ_OQ>(self, zero)))
+        }
+
+        /// Bit `i` set where lane `i` is NaN.
+        #[inline(always)]
+        pub(crate) fn nan_mask(self) -> u32 {
+            movemask(avx!(_mm256_cmp_pd::<_CMP_UNORD_Q>(self, self)))
         }
     }
 
-    /// `f` of both halves; `$f` an AVX intrinsic.
-    macro_rules! halves {
-        ($f:ident($($x:expr),*)) => {{
-            // SAFETY: values of AvxLanes exist only where the processor has
-            // AVX2 (see the type's documentation).
-            unsafe {
-                AvxLanes($f($($x.0),*), $f($($x.1),*))
-            }
-        }};
+    /// The sign bits of the four lanes of `x` as bits 0-3.
+    #[inline(always)]
+    fn movemask(x: AvxLanes) -> u32 {
+        // SAFETY: as in `avx!`; the result is in 0..16.
+        unsafe { _mm256_movemask_pd(x.0) as u32 }
     }
 
     macro_rules! avx_op {
@@ -318,7 +361,7 @@ pub(crate) mod avx {
                 type Output = Self;
                 #[inline(always)]
                 fn $method(self, rhs: Self) -> Self {
-                    halves!($intrinsic(self, rhs))
+                    avx!($intrinsic(self, rhs))
                 }
             }
         };
@@ -333,50 +376,40 @@ pub(crate) mod avx {
         #[inline(always)]
         fn neg(self) -> Self {
             let sign = Self::splat(-0.0);
-            halves!(_mm256_xor_pd(self, sign))
+            avx!(_mm256_xor_pd(self, sign))
         }
-    }
-
-    /// The ordered `x < lo` compare (false for NaN), as `f64`'s `<`.
-    #[inline(always)]
-    fn less_than(x: __m256d, lo: __m256d) -> __m256d {
-        // SAFETY: as in `halves`.
-        unsafe { _mm256_cmp_pd::<_CMP_LT_OQ>(x, lo) }
-    }
-
-    /// `if mask { a } else { b }` per lane.
-    #[inline(always)]
-    fn blend(b: __m256d, a: __m256d, mask: __m256d) -> __m256d {
-        // SAFETY: as in `halves`.
-        unsafe { _mm256_blendv_pd(b, a, mask) }
     }
 
     impl Real for AvxLanes {
         #[inline(always)]
         fn splat(x: f64) -> Self {
-            debug_assert!(has_avx(), "AvxLanes made on a processor without AVX");
-            // SAFETY: as in `halves`.
-            unsafe { AvxLanes(_mm256_set1_pd(x), _mm256_set1_pd(x)) }
+            debug_assert!(
+                is_x86_feature_detected!("avx2"),
+                "AvxLanes made on a processor without AVX2"
+            );
+            // SAFETY: see "Safety of the AVX instructions" on the type.
+            unsafe { AvxLanes(_mm256_set1_pd(x)) }
         }
         #[inline(always)]
         fn sqrt(self) -> Self {
-            halves!(_mm256_sqrt_pd(self))
+            avx!(_mm256_sqrt_pd(self))
         }
         #[inline(always)]
         fn map(self, f: impl Fn(f64) -> f64) -> Self {
-            Self::from_lanes(self.to_lanes().map(f))
+            Self::from_array_of_value(self.to_array().map(f))
         }
         #[inline(always)]
         fn zip_map(self, other: Self, f: impl Fn(f64, f64) -> f64) -> Self {
-            Self::from_lanes(self.to_lanes().zip_map(other.to_lanes(), f))
+            let (a, b) = (self.to_array(), other.to_array());
+            Self::from_array_of_value([f(a[0], b[0]), f(a[1], b[1]), f(a[2], b[2]), f(a[3], b[3])])
         }
         #[inline(always)]
         fn max_of(self, other: Self) -> Self {
-            halves!(_mm256_max_pd(self, other))
+            avx!(_mm256_max_pd(self, other))
         }
         #[inline(always)]
         fn min_of(self, other: Self) -> Self {
-            halves!(_mm256_min_pd(self, other))
+            avx!(_mm256_min_pd(self, other))
         }
         #[inline(always)]
         fn clamp_to(self, lo: Self, hi: Self) -> Self {
@@ -386,12 +419,10 @@ pub(crate) mod avx {
         }
         #[inline(always)]
         fn saturate(self, lo: Self, hi: Self) -> Self {
-            // `x > hi ? hi : x`, then `lo` where `x < lo`.
+            // `x > hi ? hi : x`, then `lo` where `x < lo` (ordered).
             let inner = hi.min_of(self);
-            AvxLanes(
-                blend(inner.0, lo.0, less_than(self.0, lo.0)),
-                blend(inner.1, lo.1, less_than(self.1, lo.1)),
-            )
+            let below = avx!(_mm256_cmp_pd::<_CMP_LT_OQ>(self, lo));
+            avx!(_mm256_blendv_pd(inner, lo, below))
         }
     }
 }
@@ -444,42 +475,50 @@ mod tests {
     #[test]
     fn every_avx_operation_is_the_scalar_one_in_each_lane() {
         use super::avx::AvxLanes;
-        if !(is_x86_feature_detected!("avx2") && is_x86_feature_detected!("fma")) {
+        use crate::numerics::isa::{InstructionSet, Supported};
+        let Some(proof) = Supported::check(InstructionSet::Avx2).and_then(Supported::avx2) else {
             return;
-        }
-        let v = |shift: usize| AvxLanes::from_lanes(lanes(shift));
+        };
+        // Lanes 0-3 or 4-7 of `lanes(shift)`, so that every awkward value is met.
+        let half = |shift: usize, upper: usize| Lanes::<4>::from_fn(|i| lanes(shift).lane(4 * upper + i));
+        let v = |shift: usize, upper: usize| AvxLanes::from_array(half(shift, upper).0, proof);
         // (1, 7, 3): lanes 6 apart, so max_of / min_of meet -0.0 against +0.0.
         for (s0, s1, s2) in [(0, 3, 5), (1, 2, 6), (4, 7, 1), (5, 5, 5), (2, 6, 0), (1, 7, 3)] {
-            let (a, b, c) = (v(s0), v(s1), v(s2));
-            let (x, y, z) = (lanes(s0), lanes(s1), lanes(s2));
-            let same = |got: AvxLanes, want: Lanes<8>, what: &str| {
-                for i in 0..8 {
-                    assert_eq!(
-                        got.to_lanes().lane(i).to_bits(),
-                        want.lane(i).to_bits(),
-                        "{what} lane {i}"
-                    );
-                }
-            };
-            same(a + b, x + y, "+");
-            same(a - b, x - y, "-");
-            same(a * b, x * y, "*");
-            same(a / b, x / y, "/");
-            same(-a, -x, "neg");
-            same(a.sqrt(), x.sqrt(), "sqrt");
-            same(a.map(f64::atan), x.map(f64::atan), "atan");
-            same(a.zip_map(b, f64::atan2), x.zip_map(y, f64::atan2), "atan2");
-            same(a.max_of(b), x.max_of(y), "max");
-            same(a.min_of(b), x.min_of(y), "min");
-            same(a.saturate(b, c), x.saturate(y, z), "saturate");
-            same(a.clamp_to(b, c), x.clamp_to(y, z), "clamp, any bounds");
-            let (lo, hi) = (AvxLanes::splat(-1.0), AvxLanes::splat(2.0));
-            same(
-                a.clamp_to(lo, hi),
-                x.clamp_to(Lanes::splat(-1.0), Lanes::splat(2.0)),
-                "clamp",
-            );
-            same(AvxLanes::splat(-0.0), Lanes::splat(-0.0), "splat");
+            for upper in [0, 1] {
+                let (a, b, c) = (v(s0, upper), v(s1, upper), v(s2, upper));
+                let (x, y, z) = (half(s0, upper), half(s1, upper), half(s2, upper));
+                let same = |got: AvxLanes, want: Lanes<4>, what: &str| {
+                    for i in 0..4 {
+                        assert_eq!(got.lane(i).to_bits(), want.lane(i).to_bits(), "{what} lane {i}");
+                    }
+                };
+                same(a + b, x + y, "+");
+                same(a - b, x - y, "-");
+                same(a * b, x * y, "*");
+                same(a / b, x / y, "/");
+                same(-a, -x, "neg");
+                same(a.sqrt(), x.sqrt(), "sqrt");
+                same(a.map(f64::atan), x.map(f64::atan), "atan");
+                same(a.zip_map(b, f64::atan2), x.zip_map(y, f64::atan2), "atan2");
+                same(a.max_of(b), x.max_of(y), "max");
+                same(a.min_of(b), x.min_of(y), "min");
+                same(a.saturate(b, c), x.saturate(y, z), "saturate");
+                same(a.clamp_to(b, c), x.clamp_to(y, z), "clamp, any bounds");
+                let (lo, hi) = (AvxLanes::splat(-1.0), AvxLanes::splat(2.0));
+                same(
+                    a.clamp_to(lo, hi),
+                    x.clamp_to(Lanes::splat(-1.0), Lanes::splat(2.0)),
+                    "clamp",
+                );
+                same(AvxLanes::splat(-0.0), Lanes::splat(-0.0), "splat");
+                let mut d = a;
+                d.set_lane(2, -7.5);
+                same(d, Lanes::from_fn(|i| if i == 2 { -7.5 } else { x.lane(i) }), "set_lane");
+                let zero = (0..4).filter(|&i| x.lane(i) == 0.0).fold(0, |m, i| m | 1 << i);
+                let nan = (0..4).filter(|&i| x.lane(i).is_nan()).fold(0, |m, i| m | 1 << i);
+                assert_eq!(a.zero_mask(), zero, "zero_mask of {x:?}");
+                assert_eq!(a.nan_mask(), nan, "nan_mask of {x:?}");
+            }
         }
     }
 

@@ -440,7 +440,7 @@ impl CoSimulation for EnsembleFmu {
         // HexaAirship's count for one vehicle, times the lane groups.
         let period = self.config.controller_period_s;
         let per_sample = (period / self.config.integration_step_s).ceil();
-        let groups = self.running.len().div_ceil(hexa_airship_model::sim::LANES) as f64;
+        let groups = self.running.lane_groups() as f64;
         ((dt_s / period).ceil() + 1.0) * per_sample * groups
     }
 

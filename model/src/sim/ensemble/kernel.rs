@@ -1,17 +1,16 @@
 //! The lane kernel: a chunk of lane groups flown from one clock to an end
 //! time, segment by segment with RK4 under the held commands and a
-//! controller sample where due: `ClosedLoop::integrate_to` for [`super::LANES`]
+//! controller sample where due: `ClosedLoop::integrate_to` for a group of
 //! vehicles at once. One entry of the instruction-set dispatch
-//! ([`crate::numerics::isa`]); the AVX2 copy flies each group in the packed
-//! `AvxLanes`, converted from and back to the stored lanes bit for bit.
+//! ([`crate::numerics::isa`]), generic over the lane type the groups are
+//! stored in (the one laid out for the instruction set: see
+//! [`super::Ensemble::set_instruction_set`]), which it flies in place.
 
 use super::lane_group::{KernelLanes, LaneGroup};
 use crate::control::{Controller, MeasurementOf, Reference, SampleGrid, Timeline};
 use crate::frames::attitude_rows;
 use crate::numerics::is_close;
 use crate::numerics::isa::{InstructionSet, Kernel, Supported};
-#[cfg(target_arch = "x86_64")]
-use crate::numerics::lanes::avx::AvxLanes;
 use crate::physics::HeldInput;
 use crate::physics::plant::{HeldDerivative, advance_with};
 
@@ -35,9 +34,9 @@ pub(super) struct Clock {
 /// Advances `groups` from `start` to `t_end_s` in the copy of the kernel
 /// compiled for `isa` (the baseline's if the processor lacks it); returns
 /// the clock at the end.
-pub(super) fn run_chunk(
+pub(super) fn run_chunk<T: KernelLanes>(
     isa: InstructionSet,
-    groups: &mut [LaneGroup],
+    groups: &mut [LaneGroup<T>],
     shared: &Shared,
     start: Clock,
     t_end_s: f64,
@@ -51,68 +50,33 @@ pub(super) fn run_chunk(
 }
 
 /// The kernel of [`run_chunk`].
-struct Chunk<'a> {
-    groups: &'a mut [LaneGroup],
+struct Chunk<'a, T> {
+    groups: &'a mut [LaneGroup<T>],
     shared: &'a Shared,
     start: Clock,
     t_end_s: f64,
 }
 
-impl Kernel for Chunk<'_> {
+impl<T: KernelLanes> Kernel for Chunk<'_, T> {
     type Output = Clock;
+    /// Each group from `start` to `t_end_s`, in place; all of them end on
+    /// the same clock. The lane type was chosen for the instruction set
+    /// when the groups were laid out, so nothing here depends on `isa`.
     #[inline(always)]
-    fn run(self, isa: Supported) -> Clock {
+    fn run(self, _isa: Supported) -> Clock {
         let Chunk {
             groups,
             shared,
             start,
             t_end_s,
         } = self;
-        #[cfg(target_arch = "x86_64")]
-        if isa.get() == InstructionSet::Avx2 {
-            return integrate_chunk_packed(groups, shared, start, t_end_s, isa);
+        let mut clock = start;
+        for group in groups {
+            clock = start;
+            integrate_group(group, shared, &mut clock, t_end_s);
         }
-        // The baseline and AVX-512 copies fly the stored lanes (on other
-        // architectures `isa` is always the baseline).
-        #[cfg(not(target_arch = "x86_64"))]
-        let _ = isa;
-        integrate_chunk(groups, shared, start, t_end_s)
+        clock
     }
-}
-
-/// The AVX2 kernel's loop: each group converted to the packed [`AvxLanes`]
-/// (every operation one AVX instruction per four lanes, see its
-/// documentation), flown, and converted back, bit for bit. `isa` is the
-/// proof that the processor has AVX2, which values of [`AvxLanes`] need.
-#[cfg(target_arch = "x86_64")]
-#[inline(always)]
-fn integrate_chunk_packed(
-    groups: &mut [LaneGroup],
-    shared: &Shared,
-    start: Clock,
-    t_end_s: f64,
-    isa: Supported,
-) -> Clock {
-    debug_assert_eq!(isa.get(), InstructionSet::Avx2);
-    let mut clock = start;
-    for group in groups {
-        clock = start;
-        let mut packed: LaneGroup<AvxLanes> = group.convert();
-        integrate_group(&mut packed, shared, &mut clock, t_end_s);
-        *group = packed.convert();
-    }
-    clock
-}
-
-/// Each group from `start` to `t_end_s`; all of them end on the same clock.
-#[inline(always)]
-fn integrate_chunk(groups: &mut [LaneGroup], shared: &Shared, start: Clock, t_end_s: f64) -> Clock {
-    let mut clock = start;
-    for group in groups {
-        clock = start;
-        integrate_group(group, shared, &mut clock, t_end_s);
-    }
-    clock
 }
 
 /// `ClosedLoop::integrate_to` for a lane group: segments between samples,

@@ -3,17 +3,17 @@
 //! `std::thread::scope`, see [`fly_on_threads`]).
 
 use super::kernel::{Clock, Shared, run_chunk};
-use super::lane_group::LaneGroup;
+use super::lane_group::{KernelLanes, LaneGroup};
 use crate::numerics::isa::InstructionSet;
 use crate::numerics::rk4::substeps;
 
-/// The least work, in lane-group steps (one RK4 step of `h` of eight
-/// vehicles with their controller samples), worth a thread of its own:
-/// below it, starting and joining a second thread costs more than the work
-/// it takes over. The value keeps on one thread every call that was
-/// measured to lose on two (`examples/ensemble_fmu_rate` at 0.01 s
+/// The least work, in lane steps (one RK4 step of `h` of one lane, with its
+/// controller samples), worth a thread of its own: below it, starting and
+/// joining a second thread costs more than the work it takes over. The
+/// value (48 steps of a group of eight) keeps on one thread every call that
+/// was measured to lose on two (`examples/ensemble_fmu_rate` at 0.01 s
 /// communication steps; the figures are in docs/performance.md).
-const MIN_GROUP_STEPS_PER_THREAD: usize = 48;
+const MIN_LANE_STEPS_PER_THREAD: usize = 384;
 
 /// RK4 steps of at most `h_s` in `span_s` (s), counted as the integrator
 /// counts them ([`substeps`]: a span that is a multiple of `h_s` up to
@@ -22,14 +22,15 @@ pub(super) fn steps_in(span_s: f64, h_s: f64) -> usize {
     usize::try_from(substeps(span_s, h_s).0).unwrap_or(usize::MAX)
 }
 
-/// How many of `threads` a call of `steps` steps of `groups` lane groups
-/// uses: the threads get at least [`MIN_GROUP_STEPS_PER_THREAD`] of the work
-/// each on average (the last chunk of groups may be smaller), and one thread
-/// is always used. The result does not depend on it: each lane is
-/// the scalar run, bit for bit, however the groups are shared out.
-pub(super) fn threads_worth_starting(groups: usize, steps: usize, threads: usize) -> usize {
-    let work = groups.saturating_mul(steps);
-    threads.min(work / MIN_GROUP_STEPS_PER_THREAD).max(1)
+/// How many of `threads` a call of `steps` steps of `lanes` lanes (the
+/// groups' lanes, padding included) uses: the threads get at least
+/// [`MIN_LANE_STEPS_PER_THREAD`] of the work each on average (the last
+/// chunk of groups may be smaller), and one thread is always used. The
+/// result does not depend on it: each lane is the scalar run, bit for bit,
+/// however the groups are shared out.
+pub(super) fn threads_worth_starting(lanes: usize, steps: usize, threads: usize) -> usize {
+    let work = lanes.saturating_mul(steps);
+    threads.min(work / MIN_LANE_STEPS_PER_THREAD).max(1)
 }
 
 /// Flies `groups` in chunks of `per_thread`: the first on this thread, each
@@ -45,9 +46,9 @@ pub(super) fn threads_worth_starting(groups: usize, steps: usize, threads: usize
 /// joined here leave no such destructor (tested through FMPy in a
 /// subprocess: `tests/python/test_uq_study.py`).
 #[allow(unsafe_code)] // starting threads that borrow: every one is joined before the borrows end
-pub(super) fn fly_on_threads(
+pub(super) fn fly_on_threads<T: KernelLanes>(
     isa: InstructionSet,
-    groups: &mut [LaneGroup],
+    groups: &mut [LaneGroup<T>],
     per_thread: usize,
     shared: &Shared,
     start: Clock,
@@ -57,7 +58,7 @@ pub(super) fn fly_on_threads(
     let Some(first) = chunks.next() else { return start };
     // Each started thread takes its chunk out of its slot; a slot still full
     // after the joins is a chunk whose thread could not be started.
-    let mut slots: Vec<Option<&mut [LaneGroup]>> = chunks.map(Some).collect();
+    let mut slots: Vec<Option<&mut [LaneGroup<T>]>> = chunks.map(Some).collect();
     // Declared after `slots`, so dropped (joining every thread) before it,
     // on the normal path and when a panic unwinds through here alike.
     let mut running = JoinOnDrop(Vec::with_capacity(slots.len()));
@@ -98,7 +99,7 @@ impl<T> Drop for JoinOnDrop<T> {
 
 #[cfg(test)]
 mod tests {
-    use super::{MIN_GROUP_STEPS_PER_THREAD, steps_in, threads_worth_starting};
+    use super::{MIN_LANE_STEPS_PER_THREAD, steps_in, threads_worth_starting};
 
     #[test]
     fn a_call_spanning_ten_grid_steps_counts_ten_whatever_the_rounding() {
@@ -114,32 +115,32 @@ mod tests {
 
     #[test]
     fn a_call_too_short_for_two_threads_stays_on_one() {
-        // 0.01 s of 1 ms steps for 32 vehicles: 4 groups x 10 steps.
-        assert_eq!(threads_worth_starting(4, 10, 2), 1);
+        // 0.01 s of 1 ms steps for 32 vehicles: 32 lanes x 10 steps.
+        assert_eq!(threads_worth_starting(32, 10, 2), 1);
         assert_eq!(threads_worth_starting(0, 0, 4), 1);
         assert_eq!(threads_worth_starting(100, 0, 4), 1);
     }
 
     #[test]
     fn a_long_call_uses_every_thread_and_saturates() {
-        assert_eq!(threads_worth_starting(10, 10, 2), 2);
-        assert_eq!(threads_worth_starting(3, 300, 5), 5);
+        assert_eq!(threads_worth_starting(80, 10, 2), 2);
+        assert_eq!(threads_worth_starting(24, 300, 5), 5);
         assert_eq!(threads_worth_starting(usize::MAX, usize::MAX, 7), 7);
     }
 
     #[test]
     fn the_threads_started_get_the_least_work_on_average_and_no_more_are_left_idle() {
-        for groups in 0..24 {
-            for steps in 0..120 {
+        for lanes in (0..96).step_by(4) {
+            for steps in 0..240 {
                 for threads in 1..9 {
-                    let used = threads_worth_starting(groups, steps, threads);
-                    let work = groups * steps;
+                    let used = threads_worth_starting(lanes, steps, threads);
+                    let work = lanes * steps;
                     assert!((1..=threads).contains(&used));
                     if used > 1 {
-                        assert!(work / used >= MIN_GROUP_STEPS_PER_THREAD);
+                        assert!(work / used >= MIN_LANE_STEPS_PER_THREAD);
                     }
                     if used < threads {
-                        assert!(work < (used + 1) * MIN_GROUP_STEPS_PER_THREAD);
+                        assert!(work < (used + 1) * MIN_LANE_STEPS_PER_THREAD);
                     }
                 }
             }
