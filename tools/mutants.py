@@ -45,7 +45,7 @@ MUTATIONS = [
     Mutation(
         "a diverged vehicle takes its non-finite state",
         "model/src/sim/ensemble/lane_group.rs",
-        "*old = select(&take, new, old);",
+        "*old = old.select(take, *new);",
         "*old = *new;",
         (cargo("--test", "ensemble_lanes", "diverg"),),
     ),
@@ -53,8 +53,8 @@ MUTATIONS = [
         "a diverged vehicle keeps committing controller samples",
         "model/src/sim/ensemble/lane_group.rs",
         "fn commit(&mut self, output: &ControllerOutputOf<T>) {\n"
-        "        let flying = self.diverged_at_s.map(f64::is_nan);",
-        "fn commit(&mut self, output: &ControllerOutputOf<T>) {\n        let flying = [true; LANES];",
+        "        let flying = self.diverged_at_s.nan_mask();",
+        "fn commit(&mut self, output: &ControllerOutputOf<T>) {\n        let flying = all_lanes::<T>();",
         (cargo("--test", "ensemble_lanes", "diverg"),),
     ),
     Mutation(
@@ -66,10 +66,24 @@ MUTATIONS = [
     ),
     Mutation(
         "the lanes of a group take their vehicles in the wrong order",
-        "model/src/sim/ensemble/mod.rs",
-        "let plant = |lane: usize| &chunk[lane.min(chunk.len() - 1)];",
-        "let plant = |lane: usize| &chunk[chunk.len() - 1 - lane.min(chunk.len() - 1)];",
+        "model/src/sim/ensemble/lane_group.rs",
+        "let vehicle = |lane: usize| &vehicles[lane.min(vehicles.len() - 1)];",
+        "let vehicle = |lane: usize| &vehicles[vehicles.len() - 1 - lane.min(vehicles.len() - 1)];",
         (cargo("--test", "ensemble_lanes", "bit_for_bit"),),
+    ),
+    Mutation(
+        "a changed ambient goes to the next lane of the group",
+        "model/src/sim/ensemble/mod.rs",
+        "group.set_coefficients(lane, plant.coefficients());",
+        "group.set_coefficients((lane + 1) % width_of(groups), plant.coefficients());",
+        (cargo("--test", "ensemble_lanes", "changed_ambient"),),
+    ),
+    Mutation(
+        "the re-layout for another instruction set shifts the vehicles by one",
+        "model/src/sim/ensemble/mod.rs",
+        "let (group, lane) = lane_of(groups, i);\n            group.vehicle(lane)",
+        "let (group, lane) = lane_of(groups, (i + 1) % n);\n            group.vehicle(lane)",
+        (cargo("--test", "ensemble_lanes", "switching"),),
     ),
     Mutation(
         "rotor-gyroscopic term of (38) with the wrong sign",

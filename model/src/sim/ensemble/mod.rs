@@ -62,10 +62,10 @@ use lane_group::{KernelLanes, LaneGroup, Vehicle, output_arrays};
 use nalgebra::{Vector3, Vector6};
 use threads::{fly_on_threads, steps_in, threads_worth_starting};
 
-/// Vehicles per lane group of the baseline kernel. Measured with
-/// `valgrind --tool=callgrind` of `examples/ensemble_rate` (docs/performance.md,
-/// "The ensemble library"): of 2, 4 and 8 lanes in plain arrays, the width
-/// that executes the fewest instructions per mission.
+/// Vehicles per lane group of the baseline kernel: four, as for AVX2 (two
+/// SSE2 registers per value), where four lanes per group spilled fewer
+/// registers than eight. `examples/ensemble_rate N baseline` measures it
+/// (docs/performance.md, "The ensemble library").
 pub const BASELINE_LANES: usize = 4;
 
 /// The lane groups, each variant in the lane type the kernel of its
