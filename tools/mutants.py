@@ -75,7 +75,7 @@ MUTATIONS = [
         "a changed ambient goes to the next lane of the group",
         "model/src/sim/ensemble/mod.rs",
         "group.set_coefficients(lane, plant.coefficients());",
-        "group.set_coefficients((lane + 1) % width_of(groups), plant.coefficients());",
+        "group.set_coefficients((lane + 1) % 4, plant.coefficients());",
         (cargo("--test", "ensemble_lanes", "changed_ambient"),),
     ),
     Mutation(
