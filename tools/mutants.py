@@ -52,8 +52,7 @@ MUTATIONS = [
     Mutation(
         "a diverged vehicle keeps committing controller samples",
         "model/src/sim/ensemble/lane_group.rs",
-        "fn commit(&mut self, output: &ControllerOutputOf<T>) {\n"
-        "        let flying = self.diverged_at_s.nan_mask();",
+        "fn commit(&mut self, output: &ControllerOutputOf<T>) {\n        let flying = self.diverged_at_s.nan_mask();",
         "fn commit(&mut self, output: &ControllerOutputOf<T>) {\n        let flying = all_lanes::<T>();",
         (cargo("--test", "ensemble_lanes", "diverg"),),
     ),
