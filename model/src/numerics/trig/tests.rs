@@ -200,11 +200,21 @@ fn every_lane_gives_the_scalar_bits() {
         let (ly, lx) = (Lanes(y), Lanes(x));
         check(y, x, atan2(ly, lx).0, asin(third(y)).0);
         #[cfg(target_arch = "x86_64")]
-        if is_x86_feature_detected!("avx2") && is_x86_feature_detected!("fma") {
+        {
+            use crate::numerics::isa::{InstructionSet, Supported};
             use crate::numerics::lanes::avx::AvxLanes;
-            let (ay, ax) = (AvxLanes::from_lanes(ly), AvxLanes::from_lanes(lx));
-            let third = AvxLanes::from_lanes(third(y));
-            check(y, x, atan2(ay, ax).to_lanes().0, asin(third).to_lanes().0);
+            if let Some(proof) = Supported::check(InstructionSet::Avx2).and_then(Supported::avx2) {
+                // Two registers of four lanes each: lanes 0-3 and 4-7.
+                let avx =
+                    |v: [f64; 8], upper: usize| AvxLanes::from_array(std::array::from_fn(|i| v[4 * upper + i]), proof);
+                let (third_y, mut lane_atan2, mut lane_asin) = (third(y).0, [0.0; 8], [0.0; 8]);
+                for upper in [0, 1] {
+                    let (ay, ax) = (avx(y, upper), avx(x, upper));
+                    lane_atan2[4 * upper..4 * upper + 4].copy_from_slice(&atan2(ay, ax).to_array());
+                    lane_asin[4 * upper..4 * upper + 4].copy_from_slice(&asin(avx(third_y, upper)).to_array());
+                }
+                check(y, x, lane_atan2, lane_asin);
+            }
         }
     }
 }
