@@ -48,6 +48,16 @@ fn ok(status: Fmi3Status, call: &str) {
     assert!(matches!(status, Fmi3Status::Ok), "{call}: {status:?}");
 }
 
+/// A call that may warn and go on: at the hottest, thinnest ambients of the
+/// range a vehicle cannot hover within `F_max[3]` (warned when initialization
+/// ends) and its thrust saturates (warned by the step at which it becomes sustained).
+fn ok_or_warning(status: Fmi3Status, call: &str) {
+    assert!(
+        matches!(status, Fmi3Status::Ok | Fmi3Status::Warning),
+        "{call}: {status:?}"
+    );
+}
+
 /// The value reference of `name` in the ensemble's table.
 fn vr(name: &str) -> u32 {
     let table = EnsembleFmu::build_table().expect("table");
@@ -89,7 +99,7 @@ fn through_fmu(ambients: &[Ambient], duration_s: f64, step_s: f64) -> f64 {
             fmi3EnterInitializationMode(c, false, 0.0, 0.0, true, duration_s),
             "init",
         );
-        ok(fmi3ExitInitializationMode(c), "exit init");
+        ok_or_warning(fmi3ExitInitializationMode(c), "exit init");
         let outputs: Vec<u32> = ["r", "v", "phi", "theta", "psi", "F_cmd", "T_cmd", "F_b"]
             .iter()
             .map(|name| vr(name))
@@ -108,7 +118,7 @@ fn through_fmu(ambients: &[Ambient], duration_s: f64, step_s: f64) -> f64 {
                 &mut early,
                 &mut last,
             );
-            ok(status, "step");
+            ok_or_warning(status, "step");
             ok(
                 fmi3GetFloat64(c, outputs.as_ptr(), outputs.len(), values.as_mut_ptr(), values.len()),
                 "outputs",

@@ -234,3 +234,89 @@ fn a_state_saved_in_configuration_mode_keeps_n_and_the_arrays() {
     assert_eq!(fresh.enter_initialization_mode("init"), Status::Ok);
     assert_eq!(fresh.values_named(&[vr(&fresh, "r")]), Ok(9));
 }
+
+/// Every Float64 output of every vehicle, as bits, in the order of `PER_VEHICLE`.
+fn output_bits(s: &mut Session<EnsembleFmu>) -> Vec<Vec<u64>> {
+    PER_VEHICLE
+        .iter()
+        .map(|(array, _)| all(s, array).iter().map(|x| x.to_bits()).collect())
+        .collect()
+}
+
+#[test]
+fn outputs_read_after_a_restored_state_are_the_restored_vehicles() {
+    let (mut e, _) = ensemble();
+    for k in 0..3 {
+        assert_eq!(e.do_step("step", f64::from(k) * 0.01, 0.01), Status::Ok);
+    }
+    let at_3 = output_bits(&mut e);
+    let snapshot = e.snapshot();
+    for k in 3..9 {
+        assert_eq!(e.do_step("step", f64::from(k) * 0.01, 0.01), Status::Ok);
+    }
+    let at_9 = output_bits(&mut e);
+    // The positions moved (the attitude stays level this early: the
+    // attitude memo is tested in the ensemble's unit tests)...
+    assert_ne!(at_3[0], at_9[0]);
+    // ... and a read after the restore shows the restored state, not the one last read.
+    e.restore(&snapshot);
+    assert_eq!(output_bits(&mut e), at_3);
+    for k in 3..9 {
+        assert_eq!(e.do_step("step", f64::from(k) * 0.01, 0.01), Status::Ok);
+    }
+    assert_eq!(output_bits(&mut e), at_9);
+}
+
+#[test]
+fn a_changed_ambient_changes_its_vehicle_alone_from_the_next_read_on() {
+    let (mut changed, _) = ensemble();
+    let (mut unchanged, _) = ensemble();
+    for k in 0..3 {
+        let t = f64::from(k) * 0.01;
+        assert_eq!(changed.do_step("step", t, 0.01), Status::Ok);
+        assert_eq!(unchanged.do_step("step", t, 0.01), Status::Ok);
+    }
+    let before = output_bits(&mut changed);
+    // Vehicle 2 (the third) from 313.15 K to 263.15 K, its pressure kept.
+    let t_amb = vr(&changed, "T_amb");
+    let mut temperatures = AMBIENTS.map(|a| a.0);
+    temperatures[2] = 263.15;
+    assert_eq!(changed.set_real_values("set", &[t_amb], &temperatures), Status::Ok);
+    assert_eq!(all(&mut changed, "T_amb"), temperatures);
+
+    // Its lift at once: HexaAirship's at the new ambient.
+    let (mut single, _) = session::<ClosedLoopFmu>();
+    let (tv, pv) = (vr(&single, "T_amb"), vr(&single, "p_amb"));
+    assert_eq!(single.set_real("set", &[tv, pv], &[263.15, AMBIENTS[2].1]), Status::Ok);
+    assert_eq!(single.setup_experiment("setup", 0.0, Some(1.0)), Status::Ok);
+    assert_eq!(single.enter_initialization_mode("init"), Status::Ok);
+    let mut lift = [0.0];
+    assert_eq!(single.get_real("get", &[vr(&single, "F_b")], &mut lift), Status::Ok);
+    let f_b = all(&mut changed, "F_b");
+    assert_eq!(f_b[2].to_bits(), lift[0].to_bits());
+    assert_ne!(f_b[2].to_bits(), before[7][2], "the lift read before the change");
+
+    for k in 3..30 {
+        let (now, then) = (output_bits(&mut changed), output_bits(&mut unchanged));
+        for (i, (array, names)) in PER_VEHICLE.iter().enumerate() {
+            let width = names.len();
+            for vehicle in [0, 1] {
+                let row = vehicle * width..(vehicle + 1) * width;
+                assert_eq!(
+                    now[i][row.clone()],
+                    then[i][row],
+                    "{array} of vehicle {vehicle} before step {k}"
+                );
+            }
+        }
+        let t = f64::from(k) * 0.01;
+        assert_eq!(changed.do_step("step", t, 0.01), Status::Ok);
+        assert_eq!(unchanged.do_step("step", t, 0.01), Status::Ok);
+    }
+    let (now, then) = (all(&mut changed, "r"), all(&mut unchanged, "r"));
+    assert_ne!(
+        now[8].to_bits(),
+        then[8].to_bits(),
+        "vehicle 2 flies at its new ambient"
+    );
+}

@@ -57,17 +57,7 @@ count() {
 
 # mallocs FILE: the number of calls to malloc a callgrind output records.
 mallocs() {
-    awk '
-        match($0, /^c?fn=\([0-9]+\)/) {
-            id = substr($0, RSTART, RLENGTH); sub(/^c?fn=/, "", id)
-            if (substr($0, RLENGTH + 1) == " malloc") is_malloc[id] = 1
-            pending = ($0 ~ /^cfn=/) && (id in is_malloc)
-            next
-        }
-        pending && /^calls=/ { split($0, c, /[= ]/); total += c[2] }
-        { pending = 0 }
-        END { print total + 0 }
-    ' "$1"
+    awk -f tools/callgrind_mallocs.awk "$1"
 }
 
 # per_step NAME N SCENE STEP_S: instructions per step of `fmu_steps SCENE`, from runs of N and 2N steps.

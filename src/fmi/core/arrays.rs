@@ -11,7 +11,7 @@
 use super::model::Model;
 use super::session::{ModelState, Session};
 use super::status::Status;
-use super::table::{Causality, Kind, Variable};
+use super::table::{Causality, Dimension, Kind, Variable};
 use hexa_airship_model::numerics::short;
 
 impl<M: Model> Session<M> {
@@ -89,8 +89,22 @@ impl<M: Model> Session<M> {
                     },
                 )) => {
                     let n = variable.values_per_reference(model);
-                    for (k, out) in values[at..at + n].iter_mut().enumerate() {
-                        *out = get(model, scalar.element + k);
+                    let out = &mut values[at..at + n];
+                    match &variable.dimension {
+                        Some(Dimension {
+                            columns,
+                            read_row: Some(read_row),
+                            ..
+                        }) => {
+                            for (i, row) in out.chunks_exact_mut((*columns).max(1)).enumerate() {
+                                read_row(model, i, row);
+                            }
+                        }
+                        _ => {
+                            for (k, out) in out.iter_mut().enumerate() {
+                                *out = get(model, scalar.element + k);
+                            }
+                        }
                     }
                     at += n;
                 }
@@ -201,37 +215,47 @@ impl<M: Model> Session<M> {
     }
 
     /// Reads Boolean values, a sized array's all at once (`values` must hold
-    /// [`Session::values_named`] values).
+    /// [`Session::values_named`] values). Every value reference is checked
+    /// first: nothing is written unless all are Booleans.
     pub fn get_boolean_values(&mut self, function: &str, vrs: &[u32], values: &mut [bool]) -> Status {
         if let Err(status) = self.check_count(function, vrs, values.len()) {
             return status;
         }
-        let (table, model) = (self.table(), self.model());
+        let table = self.table();
+        let refused = vrs.iter().find_map(|&vr| match table.scalar(vr) {
+            Some((
+                _,
+                Variable {
+                    kind: Kind::Boolean { .. },
+                    ..
+                },
+            )) => None,
+            Some((_, variable)) => Some(format!(
+                "{function}: {} (value reference {vr}) is a {}, not a Boolean",
+                variable.name,
+                variable.kind.type_name()
+            )),
+            None => Some(format!("{function}: unknown value reference {vr}")),
+        });
+        if let Some(why) = refused {
+            return self.fail(&why);
+        }
+        let model = self.model();
         let mut at = 0;
         for &vr in vrs {
-            match table.scalar(vr) {
-                Some((
-                    scalar,
-                    variable @ Variable {
-                        kind: Kind::Boolean { get, .. },
-                        ..
-                    },
-                )) => {
-                    let n = variable.values_per_reference(model);
-                    for (k, out) in values[at..at + n].iter_mut().enumerate() {
-                        *out = get(model, scalar.element + k);
-                    }
-                    at += n;
+            if let Some((
+                scalar,
+                variable @ Variable {
+                    kind: Kind::Boolean { get, .. },
+                    ..
+                },
+            )) = table.scalar(vr)
+            {
+                let n = variable.values_per_reference(model);
+                for (k, out) in values[at..at + n].iter_mut().enumerate() {
+                    *out = get(model, scalar.element + k);
                 }
-                Some((_, variable)) => {
-                    let why = format!(
-                        "{function}: {} (value reference {vr}) is a {}, not a Boolean",
-                        variable.name,
-                        variable.kind.type_name()
-                    );
-                    return self.fail(&why);
-                }
-                None => return self.fail(&format!("{function}: unknown value reference {vr}")),
+                at += n;
             }
         }
         Status::Ok

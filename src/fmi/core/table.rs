@@ -11,6 +11,7 @@
 //! Dependencies (the ModelStructure) are declared between scalars.
 
 use std::collections::HashMap;
+use std::sync::Arc;
 
 /// FMI causality.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -107,6 +108,13 @@ pub type GetU64<M> = Box<dyn Fn(&M) -> u64 + Send + Sync>;
 pub type SetU64<M> = Box<dyn Fn(&mut M, u64) + Send + Sync>;
 /// The number of rows of an array whose size is a structural parameter.
 pub type Rows<M> = Box<dyn Fn(&M) -> usize + Send + Sync>;
+/// Writes row `i` of a sized Real output (its `columns` values, in order)
+/// into `row`, which holds exactly that many: a quantity the row's values
+/// share (a vehicle's state, its attitude) is worked out once per row.
+pub type ReadRow<M> = Box<dyn Fn(&M, usize, &mut [f64]) + Send + Sync>;
+/// The most columns a sized output may have (its element getter reads one
+/// row into a buffer of this size).
+pub const MAX_SIZED_COLUMNS: usize = 4;
 /// Reads a String.
 pub type GetString<M> = Box<dyn Fn(&M) -> &str + Send + Sync>;
 /// Writes a String; `Err` says why the text alone is not acceptable.
@@ -245,6 +253,10 @@ pub struct Dimension<M> {
     pub columns: usize,
     /// The number of rows now (the structural parameter's value).
     pub rows: Rows<M>,
+    /// For an output: its rows read whole (a read of the array calls it once
+    /// per row, never once per value); `None`: element by element through
+    /// the variable's getter.
+    pub read_row: Option<ReadRow<M>>,
 }
 
 impl<M> Variable<M> {
@@ -607,7 +619,19 @@ impl<M: 'static> TableBuilder<M> {
     /// Makes the variable just declared at `vr` an array of `rows(model)`
     /// rows of `columns` (row-major), its row count the structural parameter
     /// `rows_vr`; its start values (if any) are one row's, repeated.
-    fn size_by(&mut self, vr: u32, rows_vr: u32, columns: usize, rows: impl Fn(&M) -> usize + Send + Sync + 'static) {
+    fn size_by(
+        &mut self,
+        vr: u32,
+        (rows_vr, columns): (u32, usize),
+        rows: impl Fn(&M) -> usize + Send + Sync + 'static,
+        read_row: Option<ReadRow<M>>,
+    ) {
+        if !(1..=MAX_SIZED_COLUMNS).contains(&columns) {
+            self.errors.push(format!(
+                "a sized array has 1 to {MAX_SIZED_COLUMNS} columns, not {columns}"
+            ));
+            return;
+        }
         let structural = self
             .scalars
             .get(rows_vr as usize)
@@ -623,11 +647,14 @@ impl<M: 'static> TableBuilder<M> {
             rows_value_reference: rows_vr,
             columns,
             rows: Box::new(rows),
+            read_row,
         });
     }
 
     /// A Real output array `name[N, columns]` (FMI 3.0), `N` the structural
-    /// parameter `rows_vr`; `get(model, k)` reads element `k`, row-major.
+    /// parameter `rows_vr`; `read_row(model, i, row)` writes row `i` (its
+    /// `columns` values). A read of the array reads it row by row; a single
+    /// element, through one row.
     #[allow(clippy::too_many_arguments)]
     pub fn sized_output<G>(
         &mut self,
@@ -636,13 +663,29 @@ impl<M: 'static> TableBuilder<M> {
         rows: impl Fn(&M) -> usize + Send + Sync + 'static,
         attrs: RealAttrs,
         description: &str,
-        get: G,
+        read_row: G,
     ) -> u32
     where
-        G: Fn(&M, usize) -> f64 + Send + Sync + 'static,
+        G: Fn(&M, usize, &mut [f64]) + Send + Sync + 'static,
     {
+        let read_row = Arc::new(read_row);
+        let of_element = Arc::clone(&read_row);
+        let get = move |m: &M, k: usize| {
+            let mut row = [f64::NAN; MAX_SIZED_COLUMNS];
+            match (k.checked_div(columns), row.get_mut(..columns)) {
+                (Some(i), Some(row)) => of_element(m, i, row),
+                // Columns outside 1..=MAX_SIZED_COLUMNS: refused by `size_by`.
+                _ => return f64::NAN,
+            }
+            row[k % columns]
+        };
         let vr = self.output(name, 1, attrs, description, get)[0];
-        self.size_by(vr, rows_vr, columns, rows);
+        self.size_by(
+            vr,
+            (rows_vr, columns),
+            rows,
+            Some(Box::new(move |m: &M, i: usize, row: &mut [f64]| read_row(m, i, row))),
+        );
         vr
     }
 
@@ -664,7 +707,7 @@ impl<M: 'static> TableBuilder<M> {
         S: Fn(&mut M, usize, f64) + Send + Sync + 'static,
     {
         let vr = self.parameter(name, &[start], variability, attrs, description, get, set)[0];
-        self.size_by(vr, rows_vr, 1, rows);
+        self.size_by(vr, (rows_vr, 1), rows, None);
         vr
     }
 
@@ -688,7 +731,7 @@ impl<M: 'static> TableBuilder<M> {
         get: impl Fn(&M, usize) -> bool + Send + Sync + 'static,
     ) -> u32 {
         let vr = self.discrete_boolean_output(name, description, get);
-        self.size_by(vr, rows_vr, 1, rows);
+        self.size_by(vr, (rows_vr, 1), rows, None);
         vr
     }
 

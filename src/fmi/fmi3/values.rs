@@ -133,17 +133,15 @@ pub unsafe extern "C" fn fmi3GetBoolean(
     // SAFETY: forwarded contract.
     unsafe {
         get::<Fmi3, Fmi3Boolean>(instance, call, a, true, |inst, vrs, out| {
-            let arrays = inst.inner.has_sized_arrays();
-            if arrays && let Err(status) = check_array_counts(inst, call, vrs, out.len()) {
-                return status;
-            }
-            read_converted(out, |read| {
-                if arrays {
-                    inst.inner.get_boolean_values(call.name(), vrs, read)
-                } else {
-                    inst.inner.get_boolean(call.name(), vrs, read)
+            if inst.inner.has_sized_arrays() {
+                if let Err(status) = check_array_counts(inst, call, vrs, out.len()) {
+                    return status;
                 }
-            })
+                // An fmi3Boolean is a bool: read in place, every value
+                // reference checked before any value is written.
+                return inst.inner.get_boolean_values(call.name(), vrs, out);
+            }
+            read_converted(out, |read| inst.inner.get_boolean(call.name(), vrs, read))
         })
     }
 }

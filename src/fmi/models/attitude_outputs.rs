@@ -13,6 +13,7 @@
 
 use hexa_airship_model::frames::Euler123;
 use hexa_airship_model::physics::PlantState;
+use std::cell::Cell;
 
 /// The attitude outputs of one state, and the quaternion they belong to.
 #[derive(Debug, Clone, Copy, Default)]
@@ -48,6 +49,17 @@ impl AttitudeOutputs {
                 unit_quaternion: unit_quaternion_of(state),
             });
         }
+    }
+
+    /// The Euler angles of `state` through the memo in `cell`, refreshed
+    /// first if it was another state's: for a model whose output getters see
+    /// it by shared reference (the ensemble, one memo per vehicle), so that
+    /// reading `phi`, `theta` and `psi` works the angles out once.
+    pub fn euler_through(cell: &Cell<Self>, state: &PlantState) -> Euler123 {
+        let mut memo = cell.get();
+        memo.refresh(state);
+        cell.set(memo);
+        memo.euler(state)
     }
 
     /// The memo, if it belongs to `state`.
@@ -95,5 +107,17 @@ mod tests {
         memo.refresh(&second);
         assert_eq!(memo.euler(&second), second.euler());
         assert_eq!(memo.euler(&first), first.euler());
+    }
+
+    #[test]
+    fn a_memo_in_a_cell_is_refreshed_by_the_state_read_and_never_serves_another() {
+        let first = state_at(0.1, -0.2, 0.3);
+        let second = state_at(-0.4, 0.5, 2.0);
+        let cell = Cell::new(AttitudeOutputs::default());
+        assert_eq!(AttitudeOutputs::euler_through(&cell, &first), first.euler());
+        assert!(cell.get().of(&first).is_some(), "the read kept its angles");
+        assert_eq!(AttitudeOutputs::euler_through(&cell, &second), second.euler());
+        assert!(cell.get().of(&first).is_none() && cell.get().of(&second).is_some());
+        assert_eq!(AttitudeOutputs::euler_through(&cell, &second), second.euler());
     }
 }

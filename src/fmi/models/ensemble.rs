@@ -16,20 +16,33 @@
 //! of `HexaAirship` ([`check_state`]), stops: it keeps its last good state
 //! and command, `diverged[i]` turns true, and the step returns a Warning
 //! naming it; the others fly on, their bits unchanged.
+//!
+//! The outputs are worked out when read, for the rows read, from the
+//! ensemble as it is then (a step does no work for them): a row's values
+//! share one read of the vehicle's state or command, and the Euler angles
+//! of a vehicle are worked out once for `phi`, `theta` and `psi` (a memo per
+//! vehicle keyed by the bits of its quaternion, so never stale). A step
+//! allocates nothing: what the physical-range stop needs is kept in a
+//! buffer reused step after step. A changed `T_amb[i]` or `p_amb[i]`
+//! rebuilds vehicle `i` alone.
 
+use super::attitude_outputs::AttitudeOutputs;
 use super::blocks::{
     FliesClosedLoop, MissionLegs, PRESSURE_RANGE_PA, TEMPERATURE_RANGE_K, check_integration_step, check_restored_state,
     check_state, closed_loop_parameters, hover_beyond_force_bound, thrust_saturated_description,
 };
 use super::ensemble_state::EnsembleDynamics;
+use super::ensemble_step_start::StepStart;
 use crate::fmi::core::{
     CoSimulation, DefaultExperiment, Model, Outcome, RealAttrs, StepError, TableBuilder, Variability, VariableTable,
 };
 use hexa_airship_model::control::ControllerOutput;
+use hexa_airship_model::frames::Euler123;
 use hexa_airship_model::params::Ambient;
 use hexa_airship_model::physics::{PlantState, StaticBalance};
 use hexa_airship_model::sim::{ClosedLoopConfig, Ensemble, ThrustVerdict, ThrustWatch, VehicleStatus};
 use serde::{Deserialize, Serialize};
+use std::cell::Cell;
 
 /// Declared range of `N`, the number of vehicles.
 pub const VEHICLE_COUNT_RANGE: (u64, u64) = (1, 100_000);
@@ -51,6 +64,13 @@ pub struct EnsembleFmu {
     /// One per vehicle of `running`: whether its vertical force command has
     /// stayed at `F_max[3]` (the output `thrust_saturated[i]`).
     thrust: Vec<ThrustWatch>,
+    /// The configuration `running` was built from: a tunable batch that
+    /// leaves it so changes ambients only (each changed vehicle rebuilt alone).
+    flown: ClosedLoopConfig,
+    /// Each vehicle at the start of the step being taken (the physical-range stop).
+    step_start: StepStart,
+    /// One per vehicle of `running`: its Euler angles as last read.
+    attitude: Vec<Cell<AttitudeOutputs>>,
 }
 
 /// What a saved FMU state holds.
@@ -110,11 +130,14 @@ impl TryFrom<Saved> for EnsembleFmu {
             ));
         }
         Ok(Self {
+            attitude: vec![Cell::default(); running.len()],
+            flown: saved.config.clone(),
             config: saved.config,
             legs: saved.legs,
             ambients: saved.ambients,
             running,
             thrust,
+            step_start: StepStart::default(),
         })
     }
 }
@@ -128,25 +151,54 @@ impl EnsembleFmu {
     fn state(&self, vehicle: usize) -> Option<PlantState> {
         (vehicle < self.running.len()).then(|| self.running.state(vehicle))
     }
-    /// A row of an output: `f` of vehicle `i`'s state (NaN for no such vehicle,
-    /// which the row count of the outputs never asks for).
-    fn of_state(&self, vehicle: usize, f: impl Fn(&PlantState) -> f64) -> f64 {
-        self.state(vehicle).as_ref().map_or(f64::NAN, f)
+    /// Vehicle `i`'s Euler angles (1-2-3), through its memo, if there is such a vehicle.
+    fn euler(&self, vehicle: usize) -> Option<Euler123> {
+        let state = self.state(vehicle)?;
+        Some(match self.attitude.get(vehicle) {
+            Some(memo) => AttitudeOutputs::euler_through(memo, &state),
+            None => state.euler(),
+        })
     }
     /// Vehicle `i`'s held controller output, if there is such a vehicle.
     fn held(&self, vehicle: usize) -> Option<ControllerOutput> {
         (vehicle < self.running.len()).then(|| self.running.held_output(vehicle))
     }
+    /// The configuration the ensemble is built from: the parameters, with the
+    /// controller's design model the plant's Table 1 (as in HexaAirship) and
+    /// the mission's legs those set.
+    fn config_to_fly(&self) -> ClosedLoopConfig {
+        let mut config = self.config.clone();
+        config.controller.design_vehicle = config.vehicle.clone();
+        config.mission.legs = self.legs.legs.clone();
+        config
+    }
     /// The ensemble at the parameters, its clock at 0 (the session gives
-    /// each step's time since the start of the run).
+    /// each step's time since the start of the run); [`Self::fly`] makes it the one flying.
     fn rebuild(&mut self) -> Result<Ensemble, String> {
         check_integration_step(self.config.integration_step_s, &self.config.vehicle)?;
-        // The controller's design model is the plant's Table 1 (as in HexaAirship).
-        self.config.controller.design_vehicle = self.config.vehicle.clone();
-        self.config.mission.legs = self.legs.legs.clone();
+        self.config = self.config_to_fly();
         let mut running = Ensemble::new(&self.config, &self.ambients).map_err(|e| e.to_string())?;
         running.set_threads(self.running.threads());
         Ok(running)
+    }
+    /// Flies `running`, built by [`Self::rebuild`] from the configuration now.
+    fn fly(&mut self, running: Ensemble) {
+        self.attitude.resize(running.len(), Cell::default());
+        self.running = running;
+        self.flown = self.config.clone();
+    }
+}
+
+/// Writes one row of an output: the values of its vehicle, NaN for no such
+/// vehicle (which the row count of the outputs never asks for).
+fn write_row<V: IntoIterator<Item = f64>>(row: &mut [f64], values: Option<V>) {
+    match values {
+        Some(values) => {
+            for (out, x) in row.iter_mut().zip(values) {
+                *out = x;
+            }
+        }
+        None => row.fill(f64::NAN),
     }
 }
 
@@ -169,7 +221,7 @@ fn declare(b: &mut TableBuilder<EnsembleFmu>) {
         rows,
         RealAttrs::unit("m"),
         "Position of B in S_G (z up) of each vehicle, row i = vehicle i",
-        |m, k| m.of_state(k / 3, |s| s.position()[k % 3]),
+        |m, i, row| write_row(row, m.state(i).map(|s| s.position().data.0[0])),
     );
     b.sized_output(
         "v",
@@ -177,7 +229,7 @@ fn declare(b: &mut TableBuilder<EnsembleFmu>) {
         rows,
         RealAttrs::unit("m/s"),
         "Velocity of B in S_G of each vehicle",
-        |m, k| m.of_state(k / 3, |s| s.velocity()[k % 3]),
+        |m, i, row| write_row(row, m.state(i).map(|s| s.velocity().data.0[0])),
     );
     b.sized_output(
         "phi",
@@ -185,7 +237,7 @@ fn declare(b: &mut TableBuilder<EnsembleFmu>) {
         rows,
         angle(-pi, pi),
         "Roll angle phi of each vehicle, 1-2-3 Euler sequence",
-        |m, i| m.of_state(i, |s| s.euler().phi),
+        |m, i, row| write_row(row, m.euler(i).map(|e| [e.phi])),
     );
     b.sized_output(
         "theta",
@@ -193,7 +245,7 @@ fn declare(b: &mut TableBuilder<EnsembleFmu>) {
         rows,
         angle(-pi / 2.0, pi / 2.0),
         "Pitch angle theta of each vehicle, 1-2-3 Euler sequence",
-        |m, i| m.of_state(i, |s| s.euler().theta),
+        |m, i, row| write_row(row, m.euler(i).map(|e| [e.theta])),
     );
     b.sized_output(
         "psi",
@@ -201,7 +253,7 @@ fn declare(b: &mut TableBuilder<EnsembleFmu>) {
         rows,
         angle(-pi, pi),
         "Yaw angle psi of each vehicle, 1-2-3 Euler sequence",
-        |m, i| m.of_state(i, |s| s.euler().psi),
+        |m, i, row| write_row(row, m.euler(i).map(|e| [e.psi])),
     );
     b.sized_output(
         "F_cmd",
@@ -209,7 +261,7 @@ fn declare(b: &mut TableBuilder<EnsembleFmu>) {
         rows,
         RealAttrs::unit("N").min(0.0),
         "Force magnitude command |Fbar_G| (32) of each vehicle",
-        |m, i| m.held(i).map_or(f64::NAN, |h| h.force_magnitude_cmd_n),
+        |m, i, row| write_row(row, m.held(i).map(|h| [h.force_magnitude_cmd_n])),
     );
     b.sized_output(
         "T_cmd",
@@ -217,7 +269,7 @@ fn declare(b: &mut TableBuilder<EnsembleFmu>) {
         rows,
         RealAttrs::unit("N.m"),
         "Torque command Tbar_c in S_B (37) of each vehicle",
-        |m, k| m.held(k / 3).map_or(f64::NAN, |h| h.torque_cmd_b_n_m[k % 3]),
+        |m, i, row| write_row(row, m.held(i).map(|h| h.torque_cmd_b_n_m.data.0[0])),
     );
     b.sized_output(
         "F_b",
@@ -225,13 +277,7 @@ fn declare(b: &mut TableBuilder<EnsembleFmu>) {
         rows,
         RealAttrs::unit("N").min(0.0),
         "Aerostatic lift V g rho_air (7) of each vehicle",
-        |m, i| {
-            if i < m.running.len() {
-                m.running.lift_n(i)
-            } else {
-                f64::NAN
-            }
-        },
+        |m, i, row| write_row(row, (i < m.running.len()).then(|| [m.running.lift_n(i)])),
     );
     b.sized_boolean_output(
         "diverged",
@@ -329,15 +375,19 @@ impl Model for EnsembleFmu {
         let running = Ensemble::new(&config, &ambients).map_err(|e| e.to_string())?;
         Ok(Self {
             thrust: vec![ThrustWatch::default(); running.len()],
+            attitude: vec![Cell::default(); running.len()],
+            flown: config.clone(),
             config,
             legs: MissionLegs::default(),
             ambients,
             running,
+            step_start: StepStart::default(),
         })
     }
 
     fn initialize(&mut self, _start_time_s: f64) -> Result<(), String> {
-        self.running = self.rebuild()?;
+        let running = self.rebuild()?;
+        self.fly(running);
         self.thrust = vec![ThrustWatch::default(); self.running.len()];
         Ok(())
     }
@@ -391,7 +441,7 @@ impl Model for EnsembleFmu {
                 .check_restored(fresh.start_time_s(), fresh.time_s())
                 .map_err(|e| format!("vehicle {i}: {e}"))?;
         }
-        self.running = fresh;
+        self.fly(fresh);
         Ok(())
     }
 
@@ -400,10 +450,19 @@ impl Model for EnsembleFmu {
     }
 
     fn apply_tunables(&mut self) -> Result<(), String> {
-        // New ambients: the ensemble rebuilt at them, every vehicle where it was.
+        if self.config_to_fly() == self.flown && self.ambients.len() == self.running.len() {
+            // New ambients only: each changed vehicle rebuilt alone, where it was.
+            for (i, ambient) in self.ambients.iter().enumerate() {
+                if *ambient != self.running.ambients()[i] {
+                    self.running.set_ambient(i, *ambient).map_err(|e| e.to_string())?;
+                }
+            }
+            return Ok(());
+        }
+        // Other parameters: the ensemble rebuilt at them, every vehicle where it was.
         let mut fresh = self.rebuild()?;
         EnsembleDynamics::of(&self.running).restore_into(&mut fresh)?;
-        self.running = fresh;
+        self.fly(fresh);
         Ok(())
     }
 
@@ -445,13 +504,14 @@ impl CoSimulation for EnsembleFmu {
     }
 
     fn do_step(&mut self, t_s: f64, dt_s: f64) -> Result<Outcome, StepError> {
-        let before = EnsembleDynamics::of(&self.running);
+        self.step_start.take(&self.running);
         self.running
             .advance_to(t_s + dt_s)
             .map_err(|e| StepError::Failed(e.to_string()))?;
+        // Allocates only when a vehicle stops or warns.
         let mut stopped = Vec::new();
-        for (i, kept) in before.vehicles.iter().enumerate() {
-            if kept.diverged_at_s.is_some() {
+        for i in 0..self.running.len() {
+            if !self.step_start.was_flying(i) {
                 continue;
             }
             match self.running.status(i) {
@@ -462,7 +522,7 @@ impl CoSimulation for EnsembleFmu {
                 }
                 VehicleStatus::Flying => {
                     if let Err(why) = check_state(&self.running.state(i)) {
-                        kept.stop_into(&mut self.running, i, t_s);
+                        self.step_start.stop(&mut self.running, i, t_s);
                         stopped.push(format!("vehicle {i}: {why}; it keeps its state of t = {t_s} s"));
                     } else if let Some(why) = self.watch_thrust(i) {
                         stopped.push(format!("vehicle {i}: {why}"));
@@ -485,6 +545,7 @@ impl CoSimulation for EnsembleFmu {
 #[allow(clippy::unwrap_used, clippy::panic)]
 mod tests {
     use super::*;
+    use crate::fmi::core::Kind;
 
     #[test]
     fn the_table_declares_sized_arrays_with_one_value_reference_each() {
@@ -566,5 +627,126 @@ mod tests {
             assert_eq!(free.do_step(t, 0.01).unwrap(), Outcome::Ok);
             assert_eq!(forced.running.state(1).vector, far.vector, "stopped");
         }
+    }
+
+    /// Every value of the sized output `name`, read row by row as a master's
+    /// read of the whole array reads it.
+    fn read_whole(table: &VariableTable<EnsembleFmu>, m: &EnsembleFmu, name: &str) -> Vec<f64> {
+        let d = table.variable(name).unwrap().dimension.as_ref().unwrap();
+        let mut values = vec![f64::NAN; (d.rows)(m) * d.columns];
+        for (i, row) in values.chunks_exact_mut(d.columns).enumerate() {
+            (d.read_row.as_ref().unwrap())(m, i, row);
+        }
+        values
+    }
+
+    #[test]
+    fn the_angles_read_follow_a_state_set_between_two_reads() {
+        let table = EnsembleFmu::build_table().unwrap();
+        let mut m = EnsembleFmu::new().unwrap();
+        m.initialize(0.0).unwrap();
+        let angles = |m: &EnsembleFmu| ["phi", "theta", "psi"].map(|name| read_whole(&table, m, name));
+        let level = angles(&m);
+        let mut tilted = m.running.state(2);
+        tilted.set_attitude(&nalgebra::UnitQuaternion::from_euler_angles(0.1, -0.2, 0.3));
+        m.running.set_state(2, &tilted);
+        let now = angles(&m);
+        let e = tilted.euler();
+        for (k, expected) in [e.phi, e.theta, e.psi].into_iter().enumerate() {
+            assert_eq!(
+                now[k][2].to_bits(),
+                expected.to_bits(),
+                "angle {k} of the tilted vehicle"
+            );
+            assert_ne!(
+                now[k][2].to_bits(),
+                level[k][2].to_bits(),
+                "angle {k} is not the one read before"
+            );
+            for i in [0, 1, 3] {
+                assert_eq!(now[k][i].to_bits(), level[k][i].to_bits(), "angle {k} of vehicle {i}");
+            }
+        }
+        // A row read alone (one element) gives the same values.
+        let theta = table.variable("theta").unwrap();
+        let Kind::Real { get, .. } = &theta.kind else {
+            panic!("theta is a Real")
+        };
+        assert_eq!(get(&m, 2).to_bits(), e.theta.to_bits());
+        let position = read_whole(&table, &m, "r");
+        let r = table.variable("r").unwrap();
+        let Kind::Real { get, .. } = &r.kind else {
+            panic!("r is a Real")
+        };
+        assert_eq!((0..position.len()).map(|k| get(&m, k)).collect::<Vec<_>>(), position);
+    }
+
+    /// Every bit of vehicle `i` that a step changes or an output shows.
+    fn bits_of(e: &EnsembleFmu, i: usize) -> Vec<u64> {
+        let held = e.running.held_output(i);
+        let status = e.running.status(i).diverged_at_s().unwrap_or(-1.0);
+        (e.running.state(i).vector.iter())
+            .chain(held.rotor_speed_cmd_rad_s.iter())
+            .chain(held.force_cmd_g_n.iter())
+            .chain(held.torque_cmd_b_n_m.iter())
+            .chain(&e.running.previous_rotor_cmd_rad_s(i))
+            .chain(&[held.force_magnitude_cmd_n, e.running.lift_n(i), status])
+            .map(|x| x.to_bits())
+            .collect()
+    }
+
+    #[test]
+    fn a_changed_ambient_rebuilds_its_vehicle_alone_as_an_ensemble_built_there_would_fly_it() {
+        let mut changed = EnsembleFmu::new().unwrap();
+        changed.ambients = (0..5)
+            .map(|i| Ambient {
+                temperature_k: 270.0 + 10.0 * f64::from(i),
+                pressure_pa: 100_000.0 - 4_000.0 * f64::from(i),
+            })
+            .collect();
+        changed.initialize(0.0).unwrap();
+        for k in 0..3 {
+            assert_eq!(changed.do_step(f64::from(k) * 0.01, 0.01).unwrap(), Outcome::Ok);
+        }
+        let mut unchanged = changed.clone();
+        changed.ambients[3].temperature_k = 313.15;
+        changed.apply_tunables().unwrap();
+        assert_eq!(changed.running.ambients()[3].temperature_k, 313.15);
+        // What the rebuild of every vehicle gave before: an ensemble built at
+        // the new ambients, every vehicle restored where it was.
+        let mut rebuilt = changed.clone();
+        let mut fresh = rebuilt.rebuild().unwrap();
+        EnsembleDynamics::of(&changed.running).restore_into(&mut fresh).unwrap();
+        rebuilt.fly(fresh);
+        assert_ne!(
+            changed.running.lift_n(3).to_bits(),
+            unchanged.running.lift_n(3).to_bits(),
+            "the lift follows the ambient at once"
+        );
+        for k in 3..40 {
+            for i in 0..5 {
+                assert_eq!(
+                    bits_of(&changed, i),
+                    bits_of(&rebuilt, i),
+                    "vehicle {i} before step {k}"
+                );
+                if i != 3 {
+                    assert_eq!(
+                        bits_of(&changed, i),
+                        bits_of(&unchanged, i),
+                        "vehicle {i} before step {k}"
+                    );
+                }
+            }
+            let t = f64::from(k) * 0.01;
+            for e in [&mut changed, &mut unchanged, &mut rebuilt] {
+                assert_eq!(e.do_step(t, 0.01).unwrap(), Outcome::Ok);
+            }
+        }
+        assert_ne!(
+            bits_of(&changed, 3),
+            bits_of(&unchanged, 3),
+            "vehicle 3 flies at its new ambient"
+        );
     }
 }

@@ -55,18 +55,6 @@ impl VehicleDynamics {
         ensemble.set_status(vehicle, status);
     }
 
-    /// Stops vehicle `i` of `ensemble` at `self` (its last good state and
-    /// command), as if it had stopped being finite after `time_s`: the FMU
-    /// stops a vehicle it finds outside its physical range this way. Panics
-    /// if `i >= N`.
-    pub fn stop_into(&self, ensemble: &mut Ensemble, vehicle: usize, time_s: f64) {
-        Self {
-            diverged_at_s: Some(time_s),
-            ..self.clone()
-        }
-        .restore_into(ensemble, vehicle);
-    }
-
     fn is_finite(&self) -> bool {
         let h = &self.held;
         self.state.iter().all(|x| x.is_finite())

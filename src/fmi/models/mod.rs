@@ -9,6 +9,7 @@ pub mod connections;
 mod controller;
 mod ensemble;
 mod ensemble_state;
+mod ensemble_step_start;
 mod pass_through;
 mod plant;
 pub mod registry;
