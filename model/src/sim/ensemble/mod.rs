@@ -48,7 +48,7 @@ use crate::frames::Euler123;
 use crate::numerics::is_close;
 use crate::numerics::isa::InstructionSet;
 use crate::numerics::lanes::{Lanes, Real};
-use crate::params::{Ambient, ParamError, VehicleParams, check_positive};
+use crate::params::{Ambient, ParamError, check_positive};
 use crate::physics::coefficients::DerivativeCoefficients;
 use crate::physics::{Plant, PlantState};
 use crate::sim::{ClosedLoopConfig, History, Sample, SimError};
@@ -56,14 +56,6 @@ use kernel::{Clock, Shared, run_chunk, sample_if_due};
 use lane_group::{L, LaneGroup, splat_output};
 use nalgebra::{Vector3, Vector6};
 use threads::{fly_on_threads, steps_in, threads_worth_starting};
-
-/// Vehicle `i`'s plant at `ambient`, refused as [`Ensemble::new_at`] refuses it
-/// (the error names the vehicle).
-fn plant_of(params: &VehicleParams, vehicle: usize, ambient: Ambient) -> Result<Plant, ParamError> {
-    Plant::new(params.clone(), ambient)
-        .and_then(|p| p.balance().require_hover(params.omega_max_rad_s).map(|_| p))
-        .map_err(|e| ParamError::new(format!("vehicle[{vehicle}].{}", e.name), e.value, e.reason))
-}
 
 /// Whether a vehicle still flies.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -94,8 +86,6 @@ pub struct Ensemble {
     shared: Shared,
     clock: Clock,
     groups: Vec<LaneGroup>,
-    /// The plant's Table 1, shared by every vehicle.
-    vehicle: VehicleParams,
     ambients: Vec<Ambient>,
     lift_n: Vec<f64>,
     instruction_set: InstructionSet,
@@ -125,7 +115,11 @@ impl Ensemble {
         let plants = ambients
             .iter()
             .enumerate()
-            .map(|(i, ambient)| plant_of(&config.vehicle, i, *ambient))
+            .map(|(i, ambient)| {
+                let plant = Plant::new(config.vehicle.clone(), *ambient)
+                    .and_then(|p| p.balance().require_hover(config.vehicle.omega_max_rad_s).map(|_| p));
+                plant.map_err(|e| ParamError::new(format!("vehicle[{i}].{}", e.name), e.value, e.reason))
+            })
             .collect::<Result<Vec<_>, _>>()?;
         let controller = Controller::new(config.controller.clone())?;
         let mission = &config.mission;
@@ -166,7 +160,6 @@ impl Ensemble {
                 reference,
             },
             groups,
-            vehicle: config.vehicle.clone(),
             ambients: ambients.to_vec(),
             lift_n: plants.iter().map(Plant::lift_n).collect(),
             instruction_set: InstructionSet::preferred(),
@@ -272,36 +265,6 @@ impl Ensemble {
     /// Vehicle `i`'s lift `F_b` (7), N. Panics if `i >= N`.
     pub fn lift_n(&self, vehicle: usize) -> f64 {
         self.lift_n[vehicle]
-    }
-
-    /// Vehicle `i` at a new ambient: its plant constants and lift recomputed
-    /// as [`Ensemble::new_at`] computes them, its state, held output and
-    /// status unchanged, the other vehicles untouched. On error (an ambient
-    /// that `new_at` refuses) nothing changes. Panics if `i >= N`.
-    pub fn set_ambient(&mut self, vehicle: usize, ambient: Ambient) -> Result<(), ParamError> {
-        let plant = plant_of(&self.vehicle, vehicle, ambient)?;
-        let first = vehicle - vehicle % LANES;
-        let members = &self.ambients[first..self.ambients.len().min(first + LANES)];
-        // The group's constants gathered again as `new_at` gathers them (the
-        // padding lanes copy its last vehicle); the others' are the same bits.
-        let mut per_lane = members
-            .iter()
-            .enumerate()
-            .map(|(l, a)| {
-                if first + l == vehicle {
-                    Ok(*plant.coefficients())
-                } else {
-                    plant_of(&self.vehicle, first + l, *a).map(|p| *p.coefficients())
-                }
-            })
-            .collect::<Result<Vec<_>, _>>()?;
-        let last = per_lane[per_lane.len() - 1];
-        per_lane.resize(LANES, last);
-        let coefficients: [DerivativeCoefficients; LANES] = std::array::from_fn(|l| per_lane[l]);
-        self.groups[vehicle / LANES].coefficients = DerivativeCoefficients::gather(&coefficients);
-        self.lift_n[vehicle] = plant.lift_n();
-        self.ambients[vehicle] = ambient;
-        Ok(())
     }
 
     /// Replaces vehicle `i`'s plant state (a saved state restored, or a test
