@@ -10,15 +10,12 @@ from __future__ import annotations
 import csv
 import json
 import re
-from contextlib import nullcontext
-from functools import partial
 from pathlib import Path
 
 import numpy as np
 import pytest
 import xarray as xr
 
-from hexa_uq import cli
 from hexa_uq.cli import main
 from hexa_uq.flight import Ambient, RunSettings
 from hexa_uq.fmu.archive import default_fmu_dir
@@ -28,12 +25,6 @@ from hexa_uq.study.nominal import fly_once
 
 NOMINAL_MASS_KG = 9.392  # Table 1's m_t, HexaAirship.fmu's start value
 GRAVITY = 9.81  # the FMU's g (docs/model.md Table 1)
-
-
-@pytest.fixture
-def in_process(monkeypatch: pytest.MonkeyPatch) -> None:
-    """Studies fly in this process: no Dask cluster to start for four missions."""
-    monkeypatch.setattr(cli, "client_factory", lambda args: partial(nullcontext, None))
 
 
 def rows(path: Path) -> list[dict[str, str]]:
@@ -48,12 +39,22 @@ def nominal_force_command_n() -> float:
     return float(history[-1, STUDY.index("F_cmd")])
 
 
-MASS_STUDY = ["--n", "4", "--seed", "3", "--ambient", "nominal", "--uncertain", "m_t=normal(10.0,0.3)", "--no-report"]
+MASS_STUDY = [
+    "--n",
+    "4",
+    "--seed",
+    "3",
+    "--ambient",
+    "nominal",
+    "--uncertain",
+    "m_t=normal(10.0,0.3)",
+    "--no-report",
+    "--store-signals",
+    "all",
+]
 
 
-def test_an_uncertain_mass_reaches_the_fmu_and_is_recorded(
-    in_process: None, tmp_path: Path, nominal_force_command_n: float
-) -> None:
+def test_an_uncertain_mass_reaches_the_fmu_and_is_recorded(tmp_path: Path, nominal_force_command_n: float) -> None:
     out = tmp_path / "mass"
     assert main(["mc", "--out", str(out), *MASS_STUDY]) == 0
     table = rows(out / "samples.csv")
@@ -87,7 +88,7 @@ def test_an_uncertain_mass_reaches_the_fmu_and_is_recorded(
 
 
 def test_cosim_sets_an_uncertain_parameter_in_the_plant_and_the_controller_alike(
-    in_process: None, tmp_path: Path, nominal_force_command_n: float
+    tmp_path: Path, nominal_force_command_n: float
 ) -> None:
     out = tmp_path / "cosim"
     args = ["mc", "--out", str(out), "--mode", "cosim", "--step", "0.005", *MASS_STUDY[:2], *MASS_STUDY[4:]]
@@ -102,9 +103,7 @@ def test_cosim_sets_an_uncertain_parameter_in_the_plant_and_the_controller_alike
     assert max(abs(float(r["hold_offset_m"])) for r in table) < 1e-3
 
 
-def test_a_resume_with_another_uncertain_set_is_refused(
-    in_process: None, tmp_path: Path, capsys: pytest.CaptureFixture[str]
-) -> None:
+def test_a_resume_with_another_uncertain_set_is_refused(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
     out = tmp_path / "mass"
     assert main(["mc", "--out", str(out), *MASS_STUDY]) == 0
     assert main(["mc", "--out", str(out), *MASS_STUDY]) == 0
@@ -118,7 +117,7 @@ def test_a_resume_with_another_uncertain_set_is_refused(
 
 
 def test_drawn_values_outside_the_declared_range_refuse_the_study_before_it_flies(
-    in_process: None, tmp_path: Path, capsys: pytest.CaptureFixture[str]
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
 ) -> None:
     # normal(0.3, 0.5) is unbounded: checked by its draws, about a third of which fall below m_t's 0.1 kg.
     out = tmp_path / "light"

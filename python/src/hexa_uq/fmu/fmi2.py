@@ -18,6 +18,7 @@ from fmpy.fmi2 import (
 )
 
 from .archive import FmuArchive, archive, fmu_path
+from .library_lock import load_serialised
 from .status import FMI_DISCARD, FMI_ERROR, FMI_WARNING, LogEntry
 from .variables import references
 
@@ -35,11 +36,13 @@ class Fmu:
         self.description: Any = self.archive.description
         self.vr = self.archive.value_references
         self.messages: list[LogEntry] = []
-        self.slave: Any = FMU2Slave(
-            guid=self.description.guid,
-            unzipDirectory=self.archive.directory,
-            modelIdentifier=model,
-            instanceName=name,
+        self.slave: Any = load_serialised(
+            lambda: FMU2Slave(
+                guid=self.description.guid,
+                unzipDirectory=self.archive.directory,
+                modelIdentifier=model,
+                instanceName=name,
+            )
         )
         self.callbacks: Any = fmi2CallbackFunctions()
         self.callbacks.logger = fmi2CallbackLoggerTYPE(self._log)

@@ -18,6 +18,7 @@ from fmpy.fmi1 import FMICallException
 from fmpy.fmi3 import FMU3Slave
 
 from .archive import FmuArchive
+from .library_lock import load_serialised
 from .status import FMI_DISCARD, LogEntry
 from .variables import references
 
@@ -36,11 +37,13 @@ class Fmu3:
         self.archive = archive
         self.vr = archive.value_references
         self.messages: list[LogEntry] = []
-        self.slave: Any = FMU3Slave(
-            guid=archive.description.guid,
-            unzipDirectory=archive.directory,
-            modelIdentifier=archive.model,
-            instanceName=name,
+        self.slave: Any = load_serialised(
+            lambda: FMU3Slave(
+                guid=archive.description.guid,
+                unzipDirectory=archive.directory,
+                modelIdentifier=archive.model,
+                instanceName=name,
+            )
         )
         # FMI 3.0: with loggingOn false the FMU calls logMessage not even for errors.
         self.slave.instantiate(loggingOn=True, logMessage=self._log)
