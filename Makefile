@@ -62,10 +62,13 @@ uq:
 	$(HEXA_UQ) mc --out results/mc-measured --controller-ambient measured --no-report
 	$(HEXA_UQ) sensitivity --out results/sensitivity --base 32
 	$(HEXA_UQ) convergence --out results/convergence --n 1000 --base 256
-	$(HEXA_UQ) report results/mc --nominal results/nominal --compare results/mc-measured --sensitivity results/sensitivity --convergence results/convergence
-	@# The polynomial-chaos surrogate beside the Saltelli indices, then the report again with its section.
+	@# Beyond the paper's box: T and p correlated through the site altitude, and an uncertain total mass.
+	$(HEXA_UQ) mc --out results/mc-site --mode ensemble --ambient site-altitude --no-report
+	$(HEXA_UQ) mc --out results/mc-mass --uncertain 'm_t=normal(9.392,0.1)' --no-report
+	@# The polynomial-chaos surrogate beside the Saltelli indices.
 	$(HEXA_UQ) surrogate --out results/surrogate --sensitivity results/sensitivity
-	$(HEXA_UQ) report results/mc --nominal results/nominal --compare results/mc-measured --sensitivity results/sensitivity --convergence results/convergence --surrogate results/surrogate
+	$(HEXA_UQ) report results/mc --nominal results/nominal --compare results/mc-measured --sensitivity results/sensitivity \
+		--convergence results/convergence --surrogate results/surrogate --ambient-compare results/mc-site --ambient-compare results/mc-mass
 	@echo "results in results/: the report is results/mc/report.md (figures in results/*/figures/)"
 
 ## test: every check and every test.

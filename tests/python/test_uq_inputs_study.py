@@ -184,7 +184,7 @@ def test_the_site_altitude_model_flies_and_the_report_compares_it_with_the_box(
     capsys.readouterr()
     assert main(["report", str(site), "--ambient-compare", str(box)]) == 0
     report = (site / "report.md").read_text()
-    section = report[report.index("## Ambient model: `site-altitude` beside `box`") :]
+    section = report[report.index("## Uncertain inputs: `site-altitude` beside `box`") :]
     assert "correlation of T and p" in section
     # The bands in the table are the 2.5-97.5 percentiles of each study's samples.csv.
     for directory in (site, box):

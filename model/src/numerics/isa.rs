@@ -103,6 +103,9 @@ impl InstructionSet {
     /// this processor lacks `self` (the same result: see the module
     /// documentation). The one dispatch of the crate.
     #[allow(unsafe_code)] // calling the `target_feature` copies, after the check that allows it
+    // Outside the tests (which fly every copy through it) nothing runs a kernel
+    // on a chosen set: the ensemble uses the per-lane-type forms below.
+    #[cfg_attr(not(test), allow(dead_code))]
     #[inline(always)]
     pub(crate) fn run<K: Kernel>(self, kernel: K) -> K::Output {
         #[cfg(target_arch = "x86_64")]
@@ -124,6 +127,36 @@ impl InstructionSet {
     /// [`InstructionSet::run`] of [`InstructionSet::preferred`], with one
     /// check of the processor rather than two: the dispatch of the entries
     /// called once per step (the closed loop, the plant, the controller).
+    /// As [`Self::run`], for a kernel whose data need no AVX2 (the plain lane
+    /// types): the AVX-512 copy where `self` is AVX-512 and the processor has
+    /// it, else the baseline's. No AVX2 copy of `kernel` is compiled.
+    #[allow(unsafe_code)] // calling the `target_feature` copy, after the check that allows it
+    #[inline(always)]
+    pub(crate) fn run_without_avx2<K: Kernel>(self, kernel: K) -> K::Output {
+        #[cfg(target_arch = "x86_64")]
+        if self == Self::Avx512 && self.is_supported() {
+            // SAFETY: the processor has AVX-512 F, DQ and VL (checked just
+            // above) and so AVX2 and FMA, every feature `on_avx512` enables.
+            return unsafe { on_avx512(kernel) };
+        }
+        on_baseline(kernel)
+    }
+
+    /// `kernel`'s AVX2 copy alone (for a kernel on the AVX2 lane type, whose
+    /// values exist only where the processor has AVX2): no other copy of it
+    /// is compiled.
+    ///
+    /// # Safety
+    /// The processor has AVX2 and FMA (the caller holds an [`Avx2`], or
+    /// values made with one).
+    #[cfg(target_arch = "x86_64")]
+    #[allow(unsafe_code)]
+    #[inline(always)]
+    pub(crate) unsafe fn run_avx2<K: Kernel>(kernel: K) -> K::Output {
+        // SAFETY: the caller guarantees AVX2 and FMA, the features `on_avx2` enables.
+        unsafe { on_avx2(kernel) }
+    }
+
     #[allow(unsafe_code)] // calling the `target_feature` copy, after the check that allows it
     #[inline(always)]
     pub(crate) fn run_preferred<K: Kernel>(kernel: K) -> K::Output {

@@ -231,9 +231,10 @@ def parser() -> argparse.ArgumentParser:
     report.add_argument(
         "--ambient-compare",
         type=Path,
-        default=None,
-        help="a study of another --ambient model (e.g. the paper's box beside a site-altitude study): "
-        "the final-error bands side by side",
+        action="append",
+        default=[],
+        help="a study of another --ambient model or other --uncertain inputs (e.g. the paper's box beside a "
+        "site-altitude study): the final-error bands side by side (repeatable)",
     )
     report.add_argument("--surrogate", type=Path, default=None, help="a `hexa-uq surrogate` directory")
     return top

@@ -32,8 +32,10 @@ pub(super) struct Clock {
 }
 
 /// Advances `groups` from `start` to `t_end_s` in the copy of the kernel
-/// compiled for `isa` (the baseline's if the processor lacks it); returns
-/// the clock at the end.
+/// compiled for the instruction set their lane type is laid out for
+/// ([`KernelLanes::dispatch`]: one copy per lane type, not one per lane type
+/// and instruction set); returns the clock at the end.
+#[allow(unsafe_code)] // the dispatch of the lane type, given its groups
 pub(super) fn run_chunk<T: KernelLanes>(
     isa: InstructionSet,
     groups: &mut [LaneGroup<T>],
@@ -41,12 +43,18 @@ pub(super) fn run_chunk<T: KernelLanes>(
     start: Clock,
     t_end_s: f64,
 ) -> Clock {
-    isa.run(Chunk {
+    if groups.is_empty() {
+        return start;
+    }
+    let chunk = Chunk {
         groups,
         shared,
         start,
         t_end_s,
-    })
+    };
+    // SAFETY: `groups` holds a group of `T`, and a `LaneGroup` is made only
+    // by `LaneGroup::of` with `T::Proof` (or cloned from one).
+    unsafe { T::dispatch(isa, chunk) }
 }
 
 /// The kernel of [`run_chunk`].

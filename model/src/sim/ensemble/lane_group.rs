@@ -6,6 +6,7 @@
 //! diverged vehicle.
 
 use crate::control::{ControllerOutput, ControllerOutputOf};
+use crate::numerics::isa::{InstructionSet, Kernel};
 #[cfg(target_arch = "x86_64")]
 use crate::numerics::lanes::avx::{self, AvxLanes};
 use crate::numerics::lanes::{Lanes, Real, array};
@@ -34,6 +35,16 @@ pub(super) trait KernelLanes: Real + std::fmt::Debug + Send + Sync {
     fn zero_mask(self) -> u32;
     /// Bit `i` set where lane `i` is NaN.
     fn nan_mask(self) -> u32;
+    /// Runs `kernel` (a computation on groups of this lane type) in the one
+    /// copy of the dispatch this type is laid out for, so that no other copy
+    /// of it is compiled: the AVX2 copy for [`AvxLanes`], the AVX-512 or the
+    /// baseline copy (as `isa` says) for [`Lanes`].
+    ///
+    /// # Safety
+    /// A group of this lane type exists, made by [`LaneGroup::of`] with the
+    /// type's [`KernelLanes::Proof`] (for [`AvxLanes`]: the processor has AVX2).
+    #[allow(unsafe_code)] // the contract of the AVX2 lane type's dispatch
+    unsafe fn dispatch<K: Kernel>(isa: InstructionSet, kernel: K) -> K::Output;
     /// `new` in the lanes whose bit is set in `take`, `self` elsewhere.
     #[inline(always)]
     fn select(self, take: u32, new: Self) -> Self {
@@ -50,6 +61,11 @@ pub(super) trait KernelLanes: Real + std::fmt::Debug + Send + Sync {
 impl<const W: usize> KernelLanes for Lanes<W> {
     const WIDTH: usize = W;
     type Proof = ();
+    #[allow(unsafe_code)] // the trait's contract; nothing here relies on it
+    #[inline(always)]
+    unsafe fn dispatch<K: Kernel>(isa: InstructionSet, kernel: K) -> K::Output {
+        isa.run_without_avx2(kernel)
+    }
     #[inline(always)]
     fn from_fn((): (), f: impl FnMut(usize) -> f64) -> Self {
         Lanes::from_fn(f)
@@ -76,6 +92,13 @@ impl<const W: usize> KernelLanes for Lanes<W> {
 impl KernelLanes for AvxLanes {
     const WIDTH: usize = avx::WIDTH;
     type Proof = avx::Avx2;
+    #[allow(unsafe_code)] // the AVX2 copy, which the caller's groups prove may run
+    #[inline(always)]
+    unsafe fn dispatch<K: Kernel>(_isa: InstructionSet, kernel: K) -> K::Output {
+        // SAFETY: a group of AvxLanes exists (the caller's guarantee), made
+        // with an `Avx2`, which exists only where the processor has AVX2 and FMA.
+        unsafe { InstructionSet::run_avx2(kernel) }
+    }
     #[inline(always)]
     fn from_fn(proof: avx::Avx2, mut f: impl FnMut(usize) -> f64) -> Self {
         AvxLanes::from_array([f(0), f(1), f(2), f(3)], proof)

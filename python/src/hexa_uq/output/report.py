@@ -6,6 +6,7 @@ from __future__ import annotations
 import csv
 import json
 import os
+from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -77,7 +78,7 @@ def write_report(
     compare: Path | None = None,
     sensitivity: Path | None = None,
     convergence: Path | None = None,
-    ambient_compare: Path | None = None,
+    ambient_compare: Sequence[Path] = (),
     surrogate: Path | None = None,
 ) -> Path:
     study = load(directory)
@@ -113,8 +114,8 @@ def write_report(
             figure_dir / "fig17_controller_ambient_comparison.png", pair
         )
     text = render(study, paths, other, nominal, sensitivity, convergence=convergence, surrogate=surrogate)
-    if ambient_compare is not None:
-        text += "\n".join(ambient_model_section(study, load(ambient_compare)))
+    for other_inputs in ambient_compare:
+        text += "\n".join(ambient_model_section(study, load(other_inputs)))
     with atomic_write(directory / "report.md") as f:
         f.write(text)
     return directory / "report.md"
@@ -246,9 +247,16 @@ def render(
 
 
 def ambient_model(study: Study) -> str:
-    """The ambient model a study drew (`--ambient`; studies before it, and --samples files: the box)."""
+    """The ambient model a study drew (`--ambient`; studies before it, and --samples files: the box),
+    and its other uncertain inputs, as `--uncertain` names them."""
     inputs = study.summary.get("design", {}).get("inputs", {})
-    return str(inputs.get("ambient", "box"))
+    ambient = str(inputs.get("ambient", "box"))
+    extra = [
+        f"{u['name']}={u['distribution']}({','.join(f'{v:g}' for v in u.get('arguments', {}).values())})"
+        for u in inputs.get("inputs", [])
+        if u.get("name") not in ("T_amb", "p_amb", "h_site")
+    ]
+    return " + ".join([ambient, *extra])
 
 
 def ambient_model_section(study: Study, other: Study) -> list[str]:
@@ -283,7 +291,7 @@ def ambient_model_section(study: Study, other: Study) -> list[str]:
             widths.setdefault(label, []).append(width)
     (a, _), (b, _) = pair
     lines = [
-        f"## Ambient model: `{a}` beside `{b}`",
+        f"## Uncertain inputs: `{a}` beside `{b}`",
         "",
         f"This study ({a}) and {_relative(other.directory, study.directory)} ({b}). The hold offset follows the "
         "air density p / (R_air T) (docs/model.md section 9): a model that draws T and p together draws "
