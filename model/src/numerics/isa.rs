@@ -102,10 +102,10 @@ impl InstructionSet {
     /// Runs `kernel` in its copy compiled for `self`, or for the baseline if
     /// this processor lacks `self` (the same result: see the module
     /// documentation). The one dispatch of the crate.
-    #[allow(unsafe_code)] // calling the `target_feature` copies, after the check that allows it
     // Outside the tests (which fly every copy through it) nothing runs a kernel
     // on a chosen set: the ensemble uses the per-lane-type forms below.
     #[cfg_attr(not(test), allow(dead_code))]
+    #[allow(unsafe_code)] // calling the `target_feature` copies, after the check that allows it
     #[inline(always)]
     pub(crate) fn run<K: Kernel>(self, kernel: K) -> K::Output {
         #[cfg(target_arch = "x86_64")]
