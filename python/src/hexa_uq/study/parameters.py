@@ -12,14 +12,11 @@ from collections.abc import Iterable, Sequence
 from pathlib import Path
 from typing import Any
 
-from fmpy import read_model_description
-
-from ..fmu.archive import fmu_path
 from ..fmu.variables import declared_range, variables_by_name
 from ..modes.ensemble import AMBIENT as PER_VEHICLE
 from ..modes.registry import MODES
 from ..samplers.inputs import InputSpace
-from .ranges import DeclaredRange
+from .ranges import DeclaredRange, descriptions_of_mode
 
 REAL_TYPES = ("Real", "Float64", "Float32")  # FMI 2.0 and 3.0 spellings
 SETTABLE = ("fixed", "tunable")  # variabilities of a parameter that start values set
@@ -35,16 +32,6 @@ def check_parameters_for_mode(mode: str, names: Iterable[str]) -> None:
             f"{' and '.join(PER_VEHICLE)} per vehicle; every other parameter is shared by all vehicles of an "
             f"instance, and the samples of a chunk do not share their values. Fly this study with --mode {others}"
         )
-
-
-def descriptions_of_mode(mode: str, fmu_dir: Path) -> list[Any]:
-    descriptions = []
-    for model in MODES[mode].models:
-        path = fmu_path(model, fmu_dir)
-        if not path.is_file():
-            raise FileNotFoundError(f"{path} not found: build the FMUs with `make fmus` or pass --fmu-dir")
-        descriptions.append(read_model_description(str(path)))
-    return descriptions
 
 
 def declared_parameters(names: Sequence[str], descriptions: Sequence[Any]) -> dict[str, DeclaredRange]:

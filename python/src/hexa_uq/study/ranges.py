@@ -61,15 +61,20 @@ def declared_ranges(descriptions: Iterable[Any], parameters: Iterable[str] = ())
     return ranges
 
 
-def mode_ranges(mode: str, fmu_dir: Path) -> dict[str, DeclaredRange]:
-    """The declared ambient ranges of the FMUs that `mode` flies."""
+def descriptions_of_mode(mode: str, fmu_dir: Path) -> list[Any]:
+    """The model descriptions of the FMUs that `mode` flies (FMPy's objects)."""
     descriptions = []
     for model in MODES[mode].models:
         path = fmu_path(model, fmu_dir)
         if not path.is_file():
             raise FileNotFoundError(f"{path} not found: build the FMUs with `make fmus` or pass --fmu-dir")
         descriptions.append(read_model_description(str(path)))
-    return declared_ranges(descriptions)
+    return descriptions
+
+
+def mode_ranges(mode: str, fmu_dir: Path) -> dict[str, DeclaredRange]:
+    """The declared ambient ranges of the FMUs that `mode` flies."""
+    return declared_ranges(descriptions_of_mode(mode, fmu_dir))
 
 
 def check_box(box: Box, mode: str, fmu_dir: Path) -> None:
