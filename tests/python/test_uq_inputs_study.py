@@ -40,18 +40,9 @@ def nominal_force_command_n() -> float:
 
 
 MASS_STUDY = [
-    "--n",
-    "4",
-    "--seed",
-    "3",
-    "--ambient",
-    "nominal",
-    "--uncertain",
-    "m_t=normal(10.0,0.3)",
-    "--no-report",
-    "--store-signals",
-    "all",
-]
+    "--n", "4", "--seed", "3", "--ambient", "nominal", "--store-signals", "all",
+    "--uncertain", "m_t=normal(10.0,0.3)", "--no-report",
+]  # fmt: skip
 
 
 def test_an_uncertain_mass_reaches_the_fmu_and_is_recorded(tmp_path: Path, nominal_force_command_n: float) -> None:
