@@ -246,11 +246,16 @@ def render(
     return "\n".join(lines)
 
 
+def ambient_of(study: Study) -> str:
+    """The `--ambient` model a study drew (the box for studies before it and --samples files)."""
+    return str(study.summary.get("design", {}).get("inputs", {}).get("ambient", "box"))
+
+
 def ambient_model(study: Study) -> str:
     """The ambient model a study drew (`--ambient`; studies before it, and --samples files: the box),
     and its other uncertain inputs, as `--uncertain` names them."""
     inputs = study.summary.get("design", {}).get("inputs", {})
-    ambient = str(inputs.get("ambient", "box"))
+    ambient = ambient_of(study)
     extra = [
         f"{u['name']}={u['distribution']}({','.join(f'{v:g}' for v in u.get('arguments', {}).values())})"
         for u in inputs.get("inputs", [])
@@ -293,9 +298,14 @@ def ambient_model_section(study: Study, other: Study) -> list[str]:
     lines = [
         f"## Uncertain inputs: `{a}` beside `{b}`",
         "",
-        f"This study ({a}) and {_relative(other.directory, study.directory)} ({b}). The hold offset follows the "
-        "air density p / (R_air T) (docs/model.md section 9): a model that draws T and p together draws "
-        "another range of densities than the independent box, and so another altitude band.",
+        f"This study ({a}) and {_relative(other.directory, study.directory)} ({b}). "
+        + (
+            "The hold offset follows the air density p / (R_air T) (docs/model.md section 9): a model that draws "
+            "T and p together draws another range of densities than the independent box, and so another altitude "
+            "band."
+            if ambient_of(study) != ambient_of(other)
+            else "Both draw the same ambient model; the bands differ by the other inputs the second one draws."
+        ),
         "",
         f"| | `{a}` | `{b}` |",
         "|---|---|---|",
