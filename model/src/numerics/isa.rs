@@ -199,6 +199,7 @@ impl Supported {
     /// The proof that this processor runs AVX2 and FMA instructions: some
     /// for [`InstructionSet::Avx2`] and [`InstructionSet::Avx512`] (whose
     /// check includes them), none for the baseline.
+    #[cfg(target_arch = "x86_64")]
     #[inline(always)]
     pub(crate) fn avx2(self) -> Option<Avx2> {
         match self.0 {
@@ -211,7 +212,8 @@ impl Supported {
 /// Proof that this processor has AVX2 and FMA: made only from a
 /// [`Supported`] of AVX2 or AVX-512 ([`Supported::avx2`]), so holding one
 /// proves the check. What every value of the AVX2 lane type
-/// (`numerics::lanes::avx::AvxLanes`) is made with.
+/// (`numerics::lanes::avx::AvxLanes`) is made with. x86-64 only.
+#[cfg(target_arch = "x86_64")]
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub(crate) struct Avx2(());
 
